@@ -1,0 +1,26 @@
+#pragma once
+#include <vector>
+
+#include "cpm/operators/wls.hpp"
+
+namespace cpm {
+
+// Particle-number density n_i = sum_{j != i, r_ij < r_e} w_n(r_ij) with the MPS kernel
+// w_n = r_e / r - 1, mirrors included (numerics reference, Section 1). Not collective.
+void compute_pnd(const NeighborList& nl, const Stencils& st, Real re, std::vector<Real>& pnd);
+// The interior value on an ideal square (cubic) lattice of spacing L0: the reference n0.
+Real lattice_pnd(Real L0, Real re);
+
+// Arc method (Dilts 2000; numerics reference, Section 4). Particle i is on the free surface if
+// part of its circle of radius s is covered by no neighbour's circle (mirrors count).
+// surface[i] = 1/0; normal gets the unit vector through the middle of the largest open arc
+// (outward normal estimate), zero for interior particles. Not collective.
+void detect_free_surface(const NeighborList& nl, const Stencils& st, Real s,
+                         std::vector<char>& surface, std::vector<Real>& normal);
+
+// Divergence of a vector field given per entry (values at the neighbour or image) and at i:
+// div_i = sum_j a_ij . (u_j - u_i). Not collective.
+Real divergence_at(const NeighborList& nl, const Stencils& st, int i, const Real* u_entry,
+                   const Real* u_i);
+
+}  // namespace cpm

@@ -1,0 +1,50 @@
+#pragma once
+#include <mpi.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace cpm {
+
+struct SolveInfo {
+  int iterations = 0;
+  double residual = 0;
+  int reason = 0;  // PETSc KSPConvergedReason; < 0 means diverged
+  std::string reason_text;
+  bool converged() const { return reason > 0; }
+};
+
+// A distributed sparse system (PETSc MatMPIAIJ by COO assembly, KSP) under the options prefix
+// "ppe_". The pattern is set once per neighbour rebuild; values every step. PETSc types stay
+// inside the implementation.
+class LinearSystem {
+ public:
+  // Collective. Inserts defaults (code defaults overridden by `yaml_options`) into the PETSc
+  // options database under the prefix unless the command line already set them.
+  LinearSystem(MPI_Comm comm, const std::string& prefix,
+               const std::vector<std::pair<std::string, std::string>>& yaml_options);
+  ~LinearSystem();
+  LinearSystem(const LinearSystem&) = delete;
+  LinearSystem& operator=(const LinearSystem&) = delete;
+
+  // Collective. n_rows_local owned rows; COO (row, col) pairs in global numbering (duplicates
+  // are summed). Rows of this rank are [row_begin, row_begin + n_rows_local).
+  void set_pattern(int n_rows_local, const std::vector<std::int64_t>& rows,
+                   const std::vector<std::int64_t>& cols);
+  // Collective. Values in pattern order; rhs of the owned rows.
+  void set_values(const std::vector<double>& values, const std::vector<double>& rhs);
+  // Collective. x: initial guess in, solution out (owned rows).
+  SolveInfo solve(std::vector<double>& x);
+  // The options actually in force for this solver (for used_config.yaml / summary).
+  std::vector<std::pair<std::string, std::string>> options() const { return options_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::vector<std::pair<std::string, std::string>> options_;
+};
+
+}  // namespace cpm

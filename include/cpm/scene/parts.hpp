@@ -1,0 +1,15 @@
+#pragma once
+#include <memory>
+
+#include "cpm/scene/registry.hpp"
+
+namespace cpm {
+
+// Factories of the built-in parts (one file each under src/scene/).
+std::unique_ptr<Part> make_viscosity(Config&, const PartContext&);
+std::unique_ptr<Part> make_shifting(Config&, const PartContext&);
+std::unique_ptr<Part> make_surge_front(Config&, const PartContext&);
+std::unique_ptr<Part> make_hydrostatic_check(Config&, const PartContext&);
+std::unique_ptr<Part> make_diagnostics(Config&, const PartContext&);
+
+}  // namespace cpm

@@ -1,0 +1,30 @@
+#pragma once
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cpm/config/config.hpp"
+#include "cpm/scene/scene.hpp"
+#include "cpm/stepper/part.hpp"
+
+namespace cpm {
+
+// Context a part's factory may read while the scene is being built.
+struct PartContext {
+  const StepParams& params;
+  const RunSettings& run;
+  std::string input_dir;  // folder of the YAML file: relative paths are taken from here
+};
+
+using PartFactory = std::function<std::unique_ptr<Part>(Config&, const PartContext&)>;
+
+struct PartEntry {
+  std::string name;
+  PartFactory make;
+};
+
+// The one explicit list of part kinds a scene may name under `parts:` (register_builtin.cpp).
+const std::vector<PartEntry>& builtin_parts();
+
+}  // namespace cpm

@@ -1,0 +1,40 @@
+#pragma once
+#include <limits>
+#include <vector>
+
+#include "cpm/core/json.hpp"
+#include "cpm/core/types.hpp"
+
+namespace cpm {
+
+class Simulation;
+
+// A part of a scene (viscosity, shifting, a diagnostic, a wavemaker...). It is built only when
+// the scene's YAML lists it. In setup it registers the fields, phases and walls it needs and
+// returns the hooks it uses (LAMMPS fix setmask style); the stepper keeps one list per hook, so a
+// hook nobody uses is an empty loop.
+class Part {
+ public:
+  enum Hook : unsigned {
+    kPreStep = 1u << 0,       // before the step (t = t^k): move walls, ...
+    kForce = 1u << 1,         // add accelerations to the predictor (at r^k, v^k)
+    kPostPosition = 1u << 2,  // after the position update (particle shifting)
+    kPostStep = 1u << 3,      // after the step (t = t^{k+1}): diagnostics
+    kTimeStep = 1u << 4,      // limits the time step
+  };
+  virtual ~Part() = default;
+  virtual const char* name() const = 0;
+  // Collective. Called once, after the particles exist and before the first step.
+  virtual unsigned setup(Simulation& sim) = 0;
+  virtual void pre_step(Simulation&) {}
+  // acc: n_local * kDim accelerations to add to.
+  virtual void add_force(Simulation&, std::vector<Real>& acc) {}
+  virtual void post_position(Simulation&) {}
+  virtual void post_step(Simulation&) {}
+  // Collective. Largest stable step this part allows.
+  virtual Real max_dt(Simulation&) { return std::numeric_limits<Real>::infinity(); }
+  // Collective. Figures for summary.json under the part's name.
+  virtual void finish(Simulation&, Json&) {}
+};
+
+}  // namespace cpm

@@ -1,0 +1,146 @@
+#pragma once
+#include <mpi.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cpm/bc/walls.hpp"
+#include "cpm/operators/particle_ops.hpp"
+#include "cpm/parallel/halo.hpp"
+#include "cpm/ppe/linear_system.hpp"
+#include "cpm/stepper/part.hpp"
+
+namespace cpm {
+
+// Numerical parameters of the projection step (each an input key, see docs/input.md).
+struct StepParams {
+  Real L0 = 0;              // initial particle spacing [m]
+  Real rho = 1000;          // density [kg/m^3]
+  Vec gravity{};            // [m/s^2]
+  Real re = 0;              // influence radius [m]
+  Real skin = 0;            // Verlet skin [m]
+  Real arc_radius = 0;      // arc-method circle radius [m]
+  WlsOptions wls;
+  enum class Source { Pnd, Divergence, Mixed } source = Source::Mixed;
+  Real gamma = 0.01;        // weight of the PND term in the mixed source
+  bool clamp_negative_pressure = true;
+  bool first_order_surface_gradient = true;
+  Real wall_min_distance = 0;  // [m]
+  // Time step: fixed dt, or Courant-limited min(dt_max, courant * L0 / v_max).
+  bool fixed_dt = true;
+  Real dt = 0, dt_max = 0, courant = 0.25;
+  Real t_end = 0;
+  long max_steps = -1;
+  Real repartition_imbalance = 1.25;
+};
+
+struct StepStats {
+  SolveInfo solve;
+  long n_surface = 0;    // global
+  long n_fallback = 0;   // global, WLS fallbacks this step
+  long wall_crossings = 0, wall_pushes = 0;
+  Real vmax = 0;
+  Real volume_error = 0;
+  bool rebuilt = false;
+};
+
+// Owns the particles, the decomposition, the neighbour lists, the walls, the PPE and the parts,
+// and advances the CPM two-step projection (numerics reference, Section 1).
+class Simulation {
+ public:
+  Simulation(MPI_Comm comm, const StepParams& p);
+  ~Simulation();
+
+  // Set-up (collective). add_particles: each rank passes the particles it generated; they are
+  // distributed by the first partition. Then parts are set up and the first rebuild is made.
+  void add_part(std::unique_ptr<Part> part);
+  void initialize(const CellGrid& grid);
+  // Collective. One step; throws RunFailure (on every rank) if it goes wrong.
+  void step();
+  // Collective. Runs until t_end (or max_steps); log every log_interval steps.
+  void run(long log_interval);
+
+  MPI_Comm comm() const { return comm_; }
+  ParticleStore& particles() { return ps_; }
+  const NeighborList& neighbors() const { return nl_; }
+  const Stencils& stencils() const { return st_; }
+  Walls& walls() { return walls_; }
+  const StepParams& params() const { return p_; }
+  const CellGrid& grid() const { return grid_; }
+  const Decomposition& decomposition() const { return dec_; }
+  Halo& halo() { return halo_; }
+  double time() const { return t_; }
+  double dt() const { return dt_; }
+  long step_count() const { return step_; }
+  Real n0() const { return n0_; }
+  const StepStats& last_stats() const { return stats_; }
+  const std::vector<char>& surface() const { return surface_; }
+  const std::vector<Real>& surface_normal() const { return normal_; }
+  const std::vector<Real>& pnd() const { return pnd_; }
+  const std::vector<Real>& velocity_old() const { return vel_old_; }
+  long n_global() const;
+  std::vector<std::string> part_names() const;
+  const std::vector<std::unique_ptr<Part>>& parts() const { return parts_; }
+  long total_ksp_iterations() const { return ksp_total_; }
+  long n_rebuilds() const { return n_rebuilds_; }
+  double seconds_stepping() const { return seconds_stepping_; }
+  long total_wall_crossings() const { return crossings_total_; }
+  long total_fallbacks() const { return fallback_total_; }
+
+  // Handles of the fields the projection uses.
+  ParticleStore::Handle h_vstar, h_pressure, h_surface, h_row;
+
+  // The PPE options in force (for summary.json).
+  std::vector<std::pair<std::string, std::string>> ppe_options() const;
+  void set_ppe_options(const std::vector<std::pair<std::string, std::string>>& o) { ppe_yaml_ = o; }
+  // Path prefix for failure dumps.
+  void set_output_dir(const std::string& d) { out_dir_ = d; }
+
+ private:
+  MPI_Comm comm_;
+  StepParams p_;
+  ParticleStore ps_;
+  CellGrid grid_;
+  Decomposition dec_;
+  Halo halo_;
+  NeighborList nl_;
+  Stencils st_;
+  Walls walls_;
+  std::unique_ptr<LinearSystem> ppe_;
+  std::vector<std::pair<std::string, std::string>> ppe_yaml_;
+  std::vector<std::unique_ptr<Part>> parts_;
+  std::vector<Part*> hook_pre_, hook_force_, hook_post_pos_, hook_post_, hook_dt_;
+  std::string out_dir_ = ".";
+
+  double t_ = 0, dt_ = 0;
+  long step_ = 0;
+  Real n0_ = 0;
+  StepStats stats_;
+  long ksp_total_ = 0, n_rebuilds_ = 0, crossings_total_ = 0, fallback_total_ = 0;
+  double seconds_stepping_ = 0;
+
+  std::vector<Real> pos_build_, pos_old_, vel_old_, pnd_, normal_, acc_;
+  std::vector<Real> wall_disp_build_;
+  std::vector<char> surface_;
+  std::vector<int> coo_slot_;           // per neighbour entry: slot in COO values, -1 if none
+  std::vector<int> coo_diag_;           // per owned fluid particle: diagonal slot
+  std::vector<double> coo_values_, rhs_, psol_;
+  int n_rows_local_ = 0;
+
+  int ph_migrate_, ph_halo_, ph_neigh_, ph_fs_, ph_wls_, ph_asm_, ph_solve_, ph_correct_,
+      ph_predict_;
+
+  void rebuild(bool first);
+  bool need_rebuild();
+  void assign_rows();
+  void build_ppe_pattern();
+  void choose_dt();
+  void evaluate_at_current_positions();
+  void solve_pressure();
+  void correct_and_move();
+  void check_health();
+  [[noreturn]] void fail(const std::string& what, const std::vector<int>& bad_local);
+};
+
+}  // namespace cpm

@@ -1,0 +1,100 @@
+#include "cpm/operators/particle_ops.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cpm {
+
+void compute_pnd(const NeighborList& nl, const Stencils& st, Real re, std::vector<Real>& pnd) {
+  pnd.assign(nl.n_local(), 0.0);
+  for (int i = 0; i < nl.n_local(); ++i) {
+    Real s = 0;
+    for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e)
+      if (st.valid[e]) s += re / st.r[e] - 1;
+    pnd[i] = s;
+  }
+}
+
+Real lattice_pnd(Real L0, Real re) {
+  const int m = (int)std::ceil(re / L0) + 1;
+  Real s = 0;
+  static_assert(kDim == 2 || kDim == 3, "lattice PND for 2D and 3D");
+  const int zl = kDim == 3 ? -m : 0, zh = kDim == 3 ? m : 0;
+  for (int a = -m; a <= m; ++a)
+    for (int b = -m; b <= m; ++b)
+      for (int c = zl; c <= zh; ++c) {
+        if (a == 0 && b == 0 && c == 0) continue;
+        Real r = L0 * std::sqrt((Real)(a * a + b * b + c * c));
+        if (r < re) s += re / r - 1;
+      }
+  return s;
+}
+
+void detect_free_surface(const NeighborList& nl, const Stencils& st, Real s,
+                         std::vector<char>& surface, std::vector<Real>& normal) {
+  static_assert(kDim == 2, "arc method implemented for 2D; 3D needs spherical caps");
+  const int n = nl.n_local();
+  surface.assign(n, 0);
+  normal.assign((size_t)n * kDim, 0.0);
+  const Real two_pi = 2 * M_PI, tol = 1e-9;
+  std::vector<std::pair<Real, Real>> iv;
+  for (int i = 0; i < n; ++i) {
+    iv.clear();
+    for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e) {
+      Real d = st.r[e];
+      if (!(d < 2 * s) || d <= 0) continue;
+      Real th = std::atan2(st.dx[(size_t)e * kDim + 1], st.dx[(size_t)e * kDim]);
+      Real ph = std::acos(d / (2 * s));
+      Real a = th - ph, b = th + ph;
+      a -= two_pi * std::floor(a / two_pi);
+      b = a + 2 * ph;
+      if (b > two_pi) {
+        iv.push_back({a, two_pi});
+        iv.push_back({0, b - two_pi});
+      } else {
+        iv.push_back({a, b});
+      }
+    }
+    if (iv.empty()) {
+      surface[i] = 1;
+      normal[(size_t)i * kDim + 1] = 1;  // isolated: no direction is better than up
+      continue;
+    }
+    std::sort(iv.begin(), iv.end());
+    // Walk the merged cover and record the largest gap, including the wrap-around one.
+    Real best = 0, best_mid = 0, end = iv[0].second;
+    for (size_t k = 1; k < iv.size(); ++k) {
+      if (iv[k].first > end + tol) {
+        Real gap = iv[k].first - end;
+        if (gap > best) {
+          best = gap;
+          best_mid = end + 0.5 * gap;
+        }
+      }
+      end = std::max(end, iv[k].second);
+    }
+    Real wrap = iv[0].first + two_pi - end;
+    if (wrap > tol && wrap > best) {
+      best = wrap;
+      best_mid = end + 0.5 * wrap;
+    }
+    if (best > tol) {
+      surface[i] = 1;
+      normal[(size_t)i * kDim] = std::cos(best_mid);
+      normal[(size_t)i * kDim + 1] = std::sin(best_mid);
+    }
+  }
+}
+
+Real divergence_at(const NeighborList& nl, const Stencils& st, int i, const Real* u_entry,
+                   const Real* u_i) {
+  Real s = 0;
+  for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e) {
+    if (!st.valid[e]) continue;
+    for (int d = 0; d < kDim; ++d)
+      s += st.grad[(size_t)e * kDim + d] * (u_entry[(size_t)e * kDim + d] - u_i[d]);
+  }
+  return s;
+}
+
+}  // namespace cpm

@@ -1,0 +1,98 @@
+// Particle shifting (Xu et al. 2009; numerics reference, Section 10):
+//   dr_i = beta rbar_i^2 U_max dt sum_j r_ij / |r_ij|^3,  r_ij = r_i - r_j,
+// mirrors included (they keep particles off the walls), the component along the free-surface
+// normal removed on surface particles (Lind et al. 2012), the shift capped at max_shift L0, and
+// the velocity carried along by a Taylor step v' = v + (grad v) dr.
+#include <algorithm>
+
+#include "cpm/core/timer.hpp"
+#include "cpm/scene/parts.hpp"
+#include "cpm/stepper/simulation.hpp"
+
+namespace cpm {
+
+class Shifting : public Part {
+ public:
+  Shifting(Config& cfg, const PartContext&) {
+    beta_ = cfg.get_double("beta", 0.04, 0.0, 1.0);
+    max_shift_ = cfg.get_double("max_shift", 0.2, 0.0, 1.0);
+    correct_ = cfg.get_bool("correct_velocity", true);
+  }
+  const char* name() const override { return "shifting"; }
+  unsigned setup(Simulation&) override {
+    phase_ = register_phase("shifting");
+    return kPostPosition;
+  }
+  void post_position(Simulation& sim) override {
+    ScopedPhase ph(phase_);
+    ParticleStore& ps = sim.particles();
+    const NeighborList& nl = sim.neighbors();
+    const Stencils& st = sim.stencils();
+    const int n = ps.n_local();
+    Real umax = sim.last_stats().vmax;
+    const Real L0 = sim.params().L0, dt = sim.dt();
+    Real* x = ps.real(ps.pos);
+    Real* v = ps.real(ps.vel);
+    const std::int64_t* kind = ps.integer(ps.kind);
+    const auto& surf = sim.surface();
+    const auto& nrm = sim.surface_normal();
+    if (correct_) sim.halo().update(ps, {ps.vel}, {}, sim.comm());
+    std::vector<Real> shift((size_t)n * kDim, 0.0), vnew(v, v + (size_t)n * kDim);
+    Real img[kDim];
+    for (int i = 0; i < n; ++i) {
+      if (kind[i] != (int)Kind::Fluid) continue;
+      Real sum[kDim] = {}, rbar = 0;
+      int m = 0;
+      for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e) {
+        if (!st.valid[e]) continue;
+        Real r = st.r[e];
+        rbar += r;
+        ++m;
+        for (int d = 0; d < kDim; ++d) sum[d] -= st.dx[(size_t)e * kDim + d] / (r * r * r);
+      }
+      if (m == 0) continue;
+      rbar /= m;
+      Real dr[kDim];
+      for (int d = 0; d < kDim; ++d) dr[d] = beta_ * rbar * rbar * umax * dt * sum[d];
+      if (surf[i]) {
+        Real dn = 0;
+        for (int d = 0; d < kDim; ++d) dn += dr[d] * nrm[(size_t)i * kDim + d];
+        for (int d = 0; d < kDim; ++d) dr[d] -= dn * nrm[(size_t)i * kDim + d];
+      }
+      Real len = 0;
+      for (int d = 0; d < kDim; ++d) len += dr[d] * dr[d];
+      len = std::sqrt(len);
+      if (len > max_shift_ * L0)
+        for (int d = 0; d < kDim; ++d) dr[d] *= max_shift_ * L0 / len;
+      for (int d = 0; d < kDim; ++d) shift[(size_t)i * kDim + d] = dr[d];
+      if (!correct_) continue;
+      // Taylor correction with the gradient of the new velocity (first order at the surface).
+      const std::vector<Real>& a = surf[i] ? st.grad1 : st.grad;
+      for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e) {
+        if (!st.valid[e]) continue;
+        const Real* vj = &v[(size_t)nl.index[e] * kDim];
+        if (nl.mask[e]) {
+          sim.walls().image_velocity(nl.mask[e], vj, img);
+          vj = img;
+        }
+        Real ad = 0;
+        for (int d = 0; d < kDim; ++d) ad += a[(size_t)e * kDim + d] * dr[d];
+        for (int c = 0; c < kDim; ++c) vnew[(size_t)i * kDim + c] += ad * (vj[c] - v[(size_t)i * kDim + c]);
+      }
+    }
+    for (size_t q = 0; q < shift.size(); ++q) {
+      x[q] += shift[q];
+      v[q] = vnew[q];
+    }
+  }
+  void finish(Simulation&, Json& out) override { out.set("beta", beta_); }
+
+ private:
+  Real beta_ = 0.04, max_shift_ = 0.2;
+  bool correct_ = true;
+  PhaseId phase_ = 0;
+};
+
+std::unique_ptr<Part> make_shifting(Config& c, const PartContext& x) { return std::make_unique<Shifting>(c, x); }
+
+}  // namespace cpm

@@ -1,0 +1,207 @@
+#include <cmath>
+#include <filesystem>
+
+#include "cpm/core/error.hpp"
+#include "cpm/core/log.hpp"
+#include "cpm/scene/parts.hpp"
+
+namespace cpm {
+namespace {
+
+struct Block {
+  Vec lo, hi;
+};
+
+// Deterministic perturbation in [-1, 1] from (global id, component, seed): the same particle gets
+// the same offset at any rank count.
+Real hashed_uniform(std::uint64_t id, int comp, std::uint64_t seed) {
+  std::uint64_t z = id * 0x9E3779B97F4A7C15ull + (std::uint64_t)comp * 0xBF58476D1CE4E5B9ull + seed;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return 2.0 * ((z >> 11) * (1.0 / 9007199254740992.0)) - 1.0;
+}
+
+StepParams read_params(Config& cfg, Real L0) {
+  StepParams p;
+  p.L0 = L0;
+  Config ph = cfg.child("physics");
+  p.rho = ph.get_double("density", 1000.0, 1e-3, 1e6);
+  p.gravity = ph.get_vec("gravity", kDim == 2 ? Vec{0.0, -9.81} : Vec{});
+  ph.finish();
+
+  Config tc = cfg.child("time");
+  p.t_end = tc.require_double("end", 1e-9, 1e9);
+  p.max_steps = tc.get_int("max_steps", -1, -1);
+  const bool has_dt = tc.has("dt"), has_c = tc.has("courant");
+  if (has_dt && has_c) tc.fail("dt", "give either time.dt (fixed step) or time.courant (adaptive), not both");
+  if (has_dt) {
+    p.fixed_dt = true;
+    p.dt = tc.require_double("dt", 1e-12, 10.0);
+  } else {
+    p.fixed_dt = false;
+    p.courant = tc.get_double("courant", 0.25, 1e-6, 2.0);
+    p.dt_max = tc.require_double("dt_max", 1e-12, 10.0);
+  }
+  tc.finish();
+
+  Config nc = cfg.child("cpm");
+  p.re = nc.get_double("influence_radius", 2.1, 1.5, 4.0) * p.L0;
+  p.skin = nc.get_double("skin", 0.3, 0.05, 2.0) * p.L0;
+  p.arc_radius = nc.get_double("arc_radius", 1.0, 0.5, 2.0) * p.L0;
+  p.wls.re = p.re;
+  p.wls.scale = p.L0;
+  p.wls.weight = parse_weight(nc.get_string("weight", "quadratic", {"one", "quadratic", "lsmps", "mps"}));
+  p.wls.max_condition = nc.get_double("max_condition", 1e10, 10.0, 1e16);
+  std::string src = nc.get_string("source", "mixed", {"mixed", "divergence", "pnd"});
+  p.source = src == "mixed" ? StepParams::Source::Mixed
+                            : src == "pnd" ? StepParams::Source::Pnd : StepParams::Source::Divergence;
+  p.gamma = nc.get_double("gamma", 0.01, 0.0, 1.0);
+  p.clamp_negative_pressure = nc.get_bool("clamp_negative_pressure", true);
+  p.first_order_surface_gradient =
+      nc.get_string("surface_gradient", "first", {"first", "second"}) == "first";
+  p.wall_min_distance = nc.get_double("wall_min_distance", 0.25, 0.0, 0.5) * p.L0;
+  nc.finish();
+  if (p.arc_radius * 2 >= p.re)
+    nc.fail("arc_radius", "2 x arc_radius must be below influence_radius (both in units of the spacing)");
+
+  Config par = cfg.child("parallel");
+  p.repartition_imbalance = par.get_double("repartition_imbalance", 1.25, 1.0, 100.0);
+  par.finish();
+  return p;
+}
+
+}  // namespace
+
+std::unique_ptr<Simulation> build_scene(Config& cfg, MPI_Comm comm, const std::string& output_override,
+                                        RunSettings& run) {
+  int rank, size;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  run.input_file = cfg.file();
+  cfg.get_string("scene", "tank");
+  Config pc = cfg.child("particles");
+  const Real L0 = pc.require_double("spacing", 1e-6, 10.0);
+  Real perturb = pc.get_double("perturbation", 0.0, 0.0, 0.45);
+  long seed = pc.get_int("seed", 1, 0);
+  pc.finish();
+  StepParams p = read_params(cfg, L0);
+
+  Config dc = cfg.child("domain");
+  Vec dlo = dc.require_vec("lo"), dhi = dc.require_vec("hi");
+  for (int d = 0; d < kDim; ++d)
+    if (dhi[d] - dlo[d] < 2 * (p.re + p.skin))
+      dc.fail("hi", "the domain must be larger than lo by at least two cell widths (2 (r_e + skin)) in every direction");
+  dc.finish();
+
+  std::vector<Block> blocks;
+  auto fluid = cfg.child_list("fluid");
+  if (fluid.empty()) cfg.fail("fluid", "is required: a list of water blocks, each {lo: [x, y], hi: [x, y]}");
+  for (auto& fc : fluid) {
+    Block b{fc.require_vec("lo"), fc.require_vec("hi")};
+    fc.finish();
+    for (int d = 0; d < kDim; ++d) {
+      if (b.hi[d] <= b.lo[d]) fc.fail("hi", "must be above lo in every component");
+      if (b.lo[d] < dlo[d] || b.hi[d] > dhi[d]) fc.fail("lo", "the fluid block lies (partly) outside the domain box");
+      Real cells = (b.hi[d] - b.lo[d]) / L0;
+      if (cells < 3) fc.fail("hi", "the spacing is too coarse for this block: fewer than 3 particles across");
+    }
+    for (auto& o : blocks) {
+      bool overlap = true;
+      for (int d = 0; d < kDim; ++d) overlap = overlap && b.lo[d] < o.hi[d] && o.lo[d] < b.hi[d];
+      if (overlap) fc.fail("lo", "fluid blocks overlap");
+    }
+    blocks.push_back(b);
+  }
+
+  auto sim = std::make_unique<Simulation>(comm, p);
+  auto wall_cfgs = cfg.child_list("walls");
+  for (auto& wc : wall_cfgs) {
+    Walls::Spec s;
+    s.name = wc.require_string("name");
+    s.point = wc.require_vec("point");
+    s.normal = wc.require_vec("normal");
+    if (norm(s.normal) < 1e-12) wc.fail("normal", "must be a non-zero vector pointing into the fluid");
+    s.no_slip = wc.get_string("slip", "free", {"free", "no_slip"}) == "no_slip";
+    wc.finish();
+    if (sim->walls().size() >= kMaxPlanes) wc.fail("name", "at most 8 walls");
+    sim->walls().add(s);
+    const auto& pl = sim->walls().planes().plane(sim->walls().size() - 1);
+    for (auto& b : blocks)
+      for (int corner = 0; corner < (1 << kDim); ++corner) {
+        Real x[kDim];
+        for (int d = 0; d < kDim; ++d) x[d] = (corner >> d) & 1 ? b.hi[d] : b.lo[d];
+        Real dist = 0;
+        for (int d = 0; d < kDim; ++d) dist += (x[d] - pl.point[d]) * pl.normal[d];
+        if (dist < -1e-9) wc.fail("point", "a fluid block lies behind wall '" + s.name + "' (normal points into the fluid)");
+      }
+  }
+
+  Config oc = cfg.child("output");
+  std::string stem = std::filesystem::path(cfg.file()).stem().string();
+  run.output_dir = oc.get_string("dir", "output/" + stem);
+  if (!output_override.empty()) run.output_dir = output_override;
+  run.log_interval = oc.get_int("log_interval", 50, 0);
+  run.diagnostics_interval = oc.get_int("diagnostics_interval", 10, 1);
+  oc.finish();
+
+  sim->set_ppe_options(cfg.free_map("ppe"));
+
+  // Parts the scene lists, in the order of the registry, each built only when named.
+  PartContext ctx{sim->params(), run, std::filesystem::path(cfg.file()).parent_path().string()};
+  Config parts = cfg.child("parts");
+  std::vector<std::string> valid;
+  for (auto& entry : builtin_parts()) {
+    valid.push_back(entry.name);
+    if (!parts.has(entry.name)) continue;
+    Config pcfg = parts.child(entry.name);
+    sim->add_part(entry.make(pcfg, ctx));
+    pcfg.finish();
+  }
+  parts.finish();
+  cfg.finish();
+  Config none(YAML::Node(YAML::NodeType::Map), cfg.file(), "output");
+  sim->add_part(make_diagnostics(none, ctx));
+
+  // Particles: each rank generates every lattice point and keeps those with id % size == rank;
+  // the first partition then sends them to the owners of their cells.
+  ParticleStore& ps = sim->particles();
+  std::vector<Real> xs;
+  std::vector<std::int64_t> ids;
+  std::int64_t gid = 0;
+  for (auto& b : blocks) {
+    int nx = (int)std::lround((b.hi[0] - b.lo[0]) / L0), ny = (int)std::lround((b.hi[1] - b.lo[1]) / L0);
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i, ++gid) {
+        if (gid % size != rank) continue;
+        Real x = b.lo[0] + (i + 0.5) * L0, y = b.lo[1] + (j + 0.5) * L0;
+        if (perturb > 0) {
+          x += perturb * L0 * hashed_uniform(gid, 0, seed);
+          y += perturb * L0 * hashed_uniform(gid, 1, seed);
+        }
+        xs.push_back(x);
+        xs.push_back(y);
+        ids.push_back(gid);
+      }
+  }
+  ps.resize_local((int)ids.size());
+  for (size_t i = 0; i < ids.size(); ++i) {
+    for (int d = 0; d < kDim; ++d) ps.real(ps.pos)[i * kDim + d] = xs[i * kDim + d];
+    ps.integer(ps.gid)[i] = ids[i];
+    ps.integer(ps.kind)[i] = (int)Kind::Fluid;
+  }
+  if (rank == 0) std::filesystem::create_directories(run.output_dir);
+  MPI_Barrier(comm);
+  sim->set_output_dir(run.output_dir);
+  Real margin = p.re + p.skin;
+  sim->initialize(CellGrid(dlo, dhi, margin));
+  log_info("cpm: %s: %ld particles, L0 = %g m, r_e = %g m, %d rank(s), parts: %s", cfg.file().c_str(),
+           sim->n_global(), L0, p.re, size, [&] {
+             std::string s;
+             for (auto& n : sim->part_names()) s += (s.empty() ? "" : ", ") + n;
+             return s.empty() ? std::string("none") : s;
+           }().c_str());
+  return sim;
+}
+
+}  // namespace cpm

@@ -1,0 +1,320 @@
+// The CPM two-step projection (numerics reference, Section 1; Ren et al. 2019, Eqs. 3-10):
+//   v* = v^k + dt (nu lap v^k + g),  r* = r^k + dt v*
+//   lap p = rho0 div v* / dt + gamma rho0 (n0 - n*) / (n0 dt^2)   (mixed source, Section 1 (c))
+//   v^{k+1} = v* - dt grad p / rho0,  r^{k+1} = r^k + (v^k + v^{k+1}) dt / 2
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "cpm/core/error.hpp"
+#include "cpm/core/log.hpp"
+#include "cpm/core/timer.hpp"
+#include "cpm/stepper/simulation.hpp"
+
+namespace cpm {
+
+void Simulation::step() {
+  const double t0 = wall_time();
+  stats_ = StepStats{};
+  walls_.set_time(t_);
+  for (auto* part : hook_pre_) part->pre_step(*this);
+  walls_.set_time(t_);
+  choose_dt();
+  if (need_rebuild()) {
+    rebuild(false);
+  } else {
+    ScopedPhase ph(ph_halo_);
+    halo_.update(ps_, {ps_.pos, ps_.vel}, {}, comm_);
+  }
+  const int n = ps_.n_local();
+  {
+    ScopedPhase ph(ph_predict_);
+    Real* x = ps_.real(ps_.pos);
+    Real* v = ps_.real(ps_.vel);
+    Real* vs = ps_.real(h_vstar);
+    pos_old_.assign(x, x + (size_t)n * kDim);
+    vel_old_.assign(v, v + (size_t)n * kDim);
+    acc_.assign((size_t)n * kDim, 0.0);
+    for (int i = 0; i < n; ++i)
+      for (int d = 0; d < kDim; ++d) acc_[(size_t)i * kDim + d] = p_.gravity[d];
+    for (auto* part : hook_force_) part->add_force(*this, acc_);
+    const std::int64_t* kind = ps_.integer(ps_.kind);
+    for (int i = 0; i < n; ++i) {
+      if (kind[i] != (int)Kind::Fluid) continue;
+      for (int d = 0; d < kDim; ++d) {
+        size_t k = (size_t)i * kDim + d;
+        vs[k] = v[k] + dt_ * acc_[k];
+        x[k] += dt_ * vs[k];
+      }
+    }
+  }
+  walls_.set_time(t_ + dt_);
+  {
+    ScopedPhase ph(ph_halo_);
+    halo_.update(ps_, {ps_.pos, h_vstar}, {}, comm_);
+  }
+  evaluate_at_current_positions();
+  {
+    ScopedPhase ph(ph_halo_);
+    halo_.update(ps_, {}, {h_surface}, comm_);
+  }
+  solve_pressure();
+  {
+    ScopedPhase ph(ph_halo_);
+    halo_.update(ps_, {h_pressure}, {}, comm_);
+  }
+  correct_and_move();
+  for (auto* part : hook_post_pos_) part->post_position(*this);
+  {
+    long pushes = 0;
+    int crossed = walls_.enforce(n, ps_.real(ps_.pos), ps_.real(ps_.vel), p_.wall_min_distance, pushes);
+    long loc[2] = {crossed, pushes}, glob[2];
+    MPI_Allreduce(loc, glob, 2, MPI_LONG, MPI_SUM, comm_);
+    stats_.wall_crossings = glob[0];
+    stats_.wall_pushes = glob[1];
+    crossings_total_ += glob[0];
+  }
+  check_health();
+  t_ += dt_;
+  ++step_;
+  ksp_total_ += stats_.solve.iterations;
+  seconds_stepping_ += wall_time() - t0;
+  for (auto* part : hook_post_) part->post_step(*this);
+}
+
+void Simulation::evaluate_at_current_positions() {
+  {
+    ScopedPhase ph(ph_wls_);
+    compute_geometry(ps_, nl_, walls_.planes(), p_.re, st_);
+    compute_wls(nl_, p_.wls, st_);
+  }
+  ScopedPhase ph(ph_fs_);
+  compute_pnd(nl_, st_, p_.re, pnd_);
+  detect_free_surface(nl_, st_, p_.arc_radius, surface_, normal_);
+  std::int64_t* sf = ps_.integer(h_surface);
+  const std::int64_t* kind = ps_.integer(ps_.kind);
+  long loc[3] = {0, st_.n_fallback, 0};
+  double vol = 0;
+  for (int i = 0; i < ps_.n_local(); ++i) {
+    // A particle whose second-order fit was refused gets p = 0 like a surface particle.
+    if (st_.fallback[i]) surface_[i] = 1;
+    sf[i] = surface_[i];
+    if (kind[i] != (int)Kind::Fluid) continue;
+    if (surface_[i]) {
+      ++loc[0];
+    } else {
+      vol += std::fabs(pnd_[i] - n0_) / n0_;
+      ++loc[2];
+    }
+  }
+  long glob[3];
+  MPI_Allreduce(loc, glob, 3, MPI_LONG, MPI_SUM, comm_);
+  double gvol = 0;
+  MPI_Allreduce(&vol, &gvol, 1, MPI_DOUBLE, MPI_SUM, comm_);
+  stats_.n_surface = glob[0];
+  stats_.n_fallback = glob[1];
+  fallback_total_ += glob[1];
+  stats_.volume_error = glob[2] > 0 ? gvol / glob[2] : 0;
+}
+
+void Simulation::solve_pressure() {
+  const int n = ps_.n_local();
+  const Real* x = ps_.real(ps_.pos);
+  const Real* v = ps_.real(ps_.vel);
+  const Real* vs = ps_.real(h_vstar);
+  Real* p = ps_.real(h_pressure);
+  const std::int64_t* sf = ps_.integer(h_surface);
+  const std::int64_t* row = ps_.integer(h_row);
+  const Real rho = p_.rho, dt = dt_;
+  const Real div_w = p_.source == StepParams::Source::Pnd ? 0.0 : rho / dt;
+  const Real pnd_w = p_.source == StepParams::Source::Divergence
+                         ? 0.0
+                         : (p_.source == StepParams::Source::Pnd ? 1.0 : p_.gamma) * rho / (dt * dt);
+  {
+    ScopedPhase ph(ph_asm_);
+    std::fill(coo_values_.begin(), coo_values_.end(), 0.0);
+    Real img[kDim];
+    // Local row index k of owned fluid particle i: rows are contiguous in particle order.
+    int k = 0;
+    for (int i = 0; i < n; ++i) {
+      if (row[i] < 0) continue;
+      const int kk = k++;
+      if (sf[i]) {
+        coo_values_[coo_diag_[i]] = 1.0;
+        rhs_[kk] = 0.0;
+        continue;
+      }
+      Real div = 0, sum_c = 0, b = 0;
+      const Real* vsi = &vs[(size_t)i * kDim];
+      for (int e = nl_.offset[i]; e < nl_.offset[i + 1]; ++e) {
+        if (!st_.valid[e]) continue;
+        const int j = nl_.index[e];
+        const Real* uj = &vs[(size_t)j * kDim];
+        if (nl_.mask[e]) {
+          walls_.image_vstar(nl_.mask[e], &v[(size_t)j * kDim], p_.gravity, dt, img);
+          uj = img;
+        }
+        for (int d = 0; d < kDim; ++d) div += st_.grad[(size_t)e * kDim + d] * (uj[d] - vsi[d]);
+        const Real c = st_.lap[e];
+        sum_c += c;
+        if (nl_.mask[e]) b -= c * walls_.image_pressure_offset(nl_.mask[e], &x[(size_t)j * kDim], rho, p_.gravity);
+        if (coo_slot_[e] >= 0 && !sf[j]) coo_values_[coo_slot_[e]] -= c;
+      }
+      b += div_w * div + pnd_w * (n0_ - pnd_[i]) / n0_;
+      // Negated so that the diagonal is positive (what BoomerAMG expects).
+      coo_values_[coo_diag_[i]] += sum_c;
+      rhs_[kk] = -b;
+    }
+    ppe_->set_values(coo_values_, rhs_);
+  }
+  {
+    ScopedPhase ph(ph_solve_);
+    int k = 0;
+    for (int i = 0; i < n; ++i)
+      if (row[i] >= 0) psol_[k++] = p[i];
+    stats_.solve = ppe_->solve(psol_);
+  }
+  if (!stats_.solve.converged())
+    fail("pressure solver did not converge (KSP reason " + stats_.solve.reason_text + ", " +
+             std::to_string(stats_.solve.iterations) + " iterations)", {});
+  int k = 0;
+  for (int i = 0; i < n; ++i) {
+    if (row[i] < 0) continue;
+    Real val = psol_[k++];
+    if (sf[i]) val = 0;
+    if (p_.clamp_negative_pressure && val < 0) val = 0;
+    p[i] = val;
+  }
+}
+
+void Simulation::correct_and_move() {
+  ScopedPhase ph(ph_correct_);
+  const int n = ps_.n_local();
+  Real* x = ps_.real(ps_.pos);
+  Real* v = ps_.real(ps_.vel);
+  const Real* vs = ps_.real(h_vstar);
+  const Real* p = ps_.real(h_pressure);
+  const std::int64_t* kind = ps_.integer(ps_.kind);
+  const Real rho = p_.rho;
+  Real vmax = 0;
+  for (int i = 0; i < n; ++i) {
+    if (kind[i] != (int)Kind::Fluid) continue;
+    const bool first = surface_[i] && p_.first_order_surface_gradient;
+    const std::vector<Real>& a = first ? st_.grad1 : st_.grad;
+    Real gp[kDim] = {};
+    for (int e = nl_.offset[i]; e < nl_.offset[i + 1]; ++e) {
+      if (!st_.valid[e]) continue;
+      const int j = nl_.index[e];
+      Real pj = p[j];
+      if (nl_.mask[e]) pj += walls_.image_pressure_offset(nl_.mask[e], &x[(size_t)j * kDim], rho, p_.gravity);
+      for (int d = 0; d < kDim; ++d) gp[d] += a[(size_t)e * kDim + d] * (pj - p[i]);
+    }
+    Real v2 = 0;
+    for (int d = 0; d < kDim; ++d) {
+      size_t q = (size_t)i * kDim + d;
+      v[q] = vs[q] - dt_ * gp[d] / rho;
+      v2 += v[q] * v[q];
+    }
+    vmax = std::max(vmax, v2);
+  }
+  // Positions after all gradients are taken (the loop above reads x of neighbours at r*).
+  for (int i = 0; i < n; ++i) {
+    if (kind[i] != (int)Kind::Fluid) continue;
+    for (int d = 0; d < kDim; ++d) {
+      size_t q = (size_t)i * kDim + d;
+      x[q] = pos_old_[q] + 0.5 * dt_ * (vel_old_[q] + v[q]);
+    }
+  }
+  Real g;
+  MPI_Allreduce(&vmax, &g, 1, MPI_DOUBLE, MPI_MAX, comm_);
+  stats_.vmax = std::sqrt(g);
+}
+
+void Simulation::check_health() {
+  const int n = ps_.n_local();
+  const Real* x = ps_.real(ps_.pos);
+  const Real* v = ps_.real(ps_.vel);
+  const Real* p = ps_.real(h_pressure);
+  std::vector<int> bad;
+  std::string what;
+  for (int i = 0; i < n; ++i) {
+    bool ok = std::isfinite(p[i]);
+    for (int d = 0; d < kDim; ++d) ok = ok && std::isfinite(x[(size_t)i * kDim + d]) && std::isfinite(v[(size_t)i * kDim + d]);
+    if (!ok) bad.push_back(i);
+  }
+  if (any_rank(!bad.empty(), comm_)) fail("NaN or Inf in position, velocity or pressure", bad);
+  for (int i = 0; i < n; ++i)
+    if (grid_.cell_of(&x[(size_t)i * kDim]) < 0) bad.push_back(i);
+  if (any_rank(!bad.empty(), comm_)) fail("particles left the domain box", bad);
+}
+
+void Simulation::fail(const std::string& what, const std::vector<int>& bad_local) {
+  // Collective: every rank arrives here together (decided by a reduction).
+  int rank;
+  MPI_Comm_rank(comm_, &rank);
+  long nbad = (long)bad_local.size(), nbad_g = 0;
+  MPI_Allreduce(&nbad, &nbad_g, 1, MPI_LONG, MPI_SUM, comm_);
+  // Last good state: the start of this step (pos_old_, vel_old_) where it was saved.
+  const int n = ps_.n_local();
+  const bool have_old = pos_old_.size() == (size_t)n * kDim && vel_old_.size() == (size_t)n * kDim;
+  std::ostringstream name;
+  name << out_dir_ << "/failure_state.rank" << rank << ".csv";
+  std::ofstream out(name.str());
+  if (out) {
+    out << "# cpm failure dump: " << what << " at step " << step_ << ", t = " << t_
+        << " (state at the start of the failing step)\n";
+    out << "global_id,x,y,u,v,p,bad\n";
+    const Real* x = have_old ? pos_old_.data() : ps_.real(ps_.pos);
+    const Real* v = have_old ? vel_old_.data() : ps_.real(ps_.vel);
+    const Real* p = ps_.real(h_pressure);
+    const std::int64_t* gid = ps_.integer(ps_.gid);
+    std::vector<char> isbad(n, 0);
+    for (int i : bad_local) isbad[i] = 1;
+    for (int i = 0; i < n; ++i)
+      out << gid[i] << "," << x[(size_t)i * kDim] << "," << x[(size_t)i * kDim + 1] << ","
+          << v[(size_t)i * kDim] << "," << v[(size_t)i * kDim + 1] << "," << p[i] << ","
+          << (int)isbad[i] << "\n";
+  }
+  std::ostringstream msg;
+  msg << what << " at step " << step_ << ", t = " << t_ << " s";
+  if (nbad_g > 0) {
+    msg << "; " << nbad_g << " particle(s) affected";
+    if (!bad_local.empty()) {
+      const std::int64_t* gid = ps_.integer(ps_.gid);
+      const Real* x = ps_.real(ps_.pos);
+      int i = bad_local[0];
+      msg << " (on rank " << rank << " e.g. id " << gid[i] << " at (" << x[(size_t)i * kDim] << ", "
+          << x[(size_t)i * kDim + 1] << "))";
+    }
+  }
+  msg << "; last good state in " << out_dir_ << "/failure_state.rank*.csv";
+  // Rank 0 may not hold a bad particle: let the lowest rank that does tell its example.
+  int who = bad_local.empty() ? 1 << 30 : rank, first = 0;
+  MPI_Allreduce(&who, &first, 1, MPI_INT, MPI_MIN, comm_);
+  std::string text = msg.str();
+  if (first != (1 << 30) && first != 0) {
+    long len = (long)text.size();
+    MPI_Bcast(&len, 1, MPI_LONG, first, comm_);
+    text.resize(len);
+    MPI_Bcast(text.data(), (int)len, MPI_CHAR, first, comm_);
+  }
+  throw RunFailure(text);
+}
+
+void Simulation::run(long log_interval) {
+  const double start = wall_time();
+  while ((p_.t_end <= 0 || t_ < p_.t_end - 1e-12 * p_.t_end) && (p_.max_steps < 0 || step_ < p_.max_steps)) {
+    step();
+    if (log_interval > 0 && (step_ % log_interval == 0 || t_ >= p_.t_end - 1e-12 * p_.t_end)) {
+      double per = (wall_time() - start) / std::max<long>(1, step_);
+      double remaining = dt_ > 0 ? (p_.t_end - t_) / dt_ : 0;
+      log_info("step %6ld  t %.5f  dt %.3e  N %ld  ksp %3d res %.2e  |v|max %.3e  vol.err %.2e  "
+               "surf %ld  %.3f s/step  ETA %.0f s",
+               step_, t_, dt_, n_global(), stats_.solve.iterations, stats_.solve.residual, stats_.vmax,
+               stats_.volume_error, stats_.n_surface, per, per * remaining);
+    }
+  }
+}
+
+}  // namespace cpm

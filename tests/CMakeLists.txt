@@ -1,0 +1,47 @@
+# Unit tests (GoogleTest, with MPI where needed) and case tests (cpm runs checked by Python).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+set(MPIEXEC_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1)
+
+add_library(cpm_test_main STATIC unit/mpi_main.cpp)
+target_link_libraries(cpm_test_main PUBLIC cpm_io GTest::gtest)
+
+function(cpm_unit name)
+  add_executable(${name} unit/${name}.cpp)
+  target_link_libraries(${name} PRIVATE cpm_test_main)
+endfunction()
+
+# name, ranks...
+function(cpm_mpi_test exe)
+  foreach(n ${ARGN})
+    add_test(NAME ${exe}_np${n}
+             COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -n ${n} $<TARGET_FILE:${exe}>)
+    set_tests_properties(${exe}_np${n} PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}" LABELS "unit")
+  endforeach()
+endfunction()
+
+cpm_unit(test_wls)
+cpm_mpi_test(test_wls 1)
+cpm_unit(test_neighbors)
+cpm_mpi_test(test_neighbors 1)
+cpm_unit(test_free_surface)
+cpm_mpi_test(test_free_surface 1)
+cpm_unit(test_config)
+cpm_mpi_test(test_config 1)
+cpm_unit(test_parallel)
+cpm_mpi_test(test_parallel 1 2 4)
+cpm_unit(test_ppe)
+cpm_mpi_test(test_ppe 1 2)
+
+# Case tests: run cpm on a YAML under tests/cases and check its outputs with a Python script.
+set(CPM_CASE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/cases)
+function(cpm_case name script)
+  add_test(NAME ${name}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${script}
+                   --cpm $<TARGET_FILE:cpm> --mpiexec ${MPIEXEC_EXECUTABLE}
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/work/${name} ${ARGN})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${MPIEXEC_ENV}" LABELS "case")
+endfunction()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cases_list.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/cases_list.cmake)
+endif()
