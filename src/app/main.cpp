@@ -2,8 +2,10 @@
 //   cpm FILE.yaml [--output DIR] [PETSc options, e.g. -ppe_ksp_type bcgs -log_view]
 #include <petscsys.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "cpm/core/error.hpp"
 #include "cpm/core/log.hpp"
@@ -14,18 +16,24 @@
 using namespace cpm;
 
 static const char* kUsage =
-    "usage: cpm FILE.yaml [--output DIR] [PETSc options such as -ppe_ksp_type gmres -log_view]\n";
+    "usage: cpm FILE.yaml [--output DIR] [--max-steps N] [PETSc options such as -ppe_ksp_type gmres -log_view]\n"
+    "  --output DIR     write results to DIR (overrides output.dir of the YAML file)\n"
+    "  --max-steps N    stop after N steps (overrides time.max_steps)\n";
 
 int main(int argc, char** argv) {
-  PetscInitialize(&argc, &argv, nullptr, nullptr);
-  PetscLogDefaultBegin();
-  int code = kExitOk;
+  // Our own arguments are taken out before PETSc reads the rest as its options.
   std::string file, output;
+  long max_steps = -1;
   bool usage_error = false;
+  std::vector<char*> petsc_args = {argv[0]};
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
-    if (a == "--output" && i + 1 < argc) {
-      output = argv[++i];
+    if (a == "--output") {
+      if (i + 1 < argc) output = argv[++i];
+      else usage_error = true;
+    } else if (a == "--max-steps") {
+      if (i + 1 < argc) max_steps = std::atol(argv[++i]);
+      if (max_steps <= 0) usage_error = true;
     } else if (a == "--help" || a == "-h") {
       usage_error = true;
     } else if (a.size() > 5 && a.substr(a.size() - 5) == ".yaml" && file.empty()) {
@@ -33,12 +41,20 @@ int main(int argc, char** argv) {
     } else if (a.size() > 4 && a.substr(a.size() - 4) == ".yml" && file.empty()) {
       file = a;
     } else if (a[0] == '-') {
-      // A PETSc option; its value (if any) follows and is not ours either.
-      if (i + 1 < argc && argv[i + 1][0] != '-' && std::string(argv[i + 1]).find(".yaml") == std::string::npos) ++i;
+      // A PETSc option; its value (if any) follows.
+      petsc_args.push_back(argv[i]);
+      if (i + 1 < argc && argv[i + 1][0] != '-' && std::string(argv[i + 1]).find(".yaml") == std::string::npos)
+        petsc_args.push_back(argv[++i]);
     } else {
       usage_error = true;
     }
   }
+  int pargc = (int)petsc_args.size();
+  petsc_args.push_back(nullptr);
+  char** pargv = petsc_args.data();
+  PetscInitialize(&pargc, &pargv, nullptr, nullptr);
+  PetscLogDefaultBegin();
+  int code = kExitOk;
   if (file.empty() || usage_error) {
     if (world_rank() == 0) std::fprintf(stderr, "%s", kUsage);
     PetscFinalize();
@@ -49,7 +65,7 @@ int main(int argc, char** argv) {
   RunSettings run;
   try {
     Config cfg = load_config(file, PETSC_COMM_WORLD);
-    sim = build_scene(cfg, PETSC_COMM_WORLD, output, run);
+    sim = build_scene(cfg, PETSC_COMM_WORLD, output, run, max_steps);
     write_used_config(cfg, run, PETSC_COMM_WORLD);
     sim->run(run.log_interval);
     write_summary(*sim, run, wall_time() - t0, "completed");
@@ -60,6 +76,10 @@ int main(int argc, char** argv) {
     if (world_rank() == 0) std::fprintf(stderr, "cpm: run failed: %s\n", e.what());
     if (sim) write_summary(*sim, run, wall_time() - t0, std::string("failed: ") + e.what());
     code = kExitRunFailure;
+  } catch (const std::exception& e) {
+    // An internal error (PETSc, MPI, memory) may have hit one rank only: abort them all.
+    std::fprintf(stderr, "cpm: internal error on rank %d: %s\n", world_rank(), e.what());
+    MPI_Abort(PETSC_COMM_WORLD, kExitInternal);
   }
   sim.reset();
   PetscFinalize();

@@ -1,5 +1,6 @@
 #include "cpm/config/config.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -254,10 +255,17 @@ void Config::finish() const {
     bool ok = false;
     for (auto& s : seen_keys_) ok = ok || s == k;
     if (!ok) {
-      std::vector<std::string> valid = seen_keys_;
+      std::vector<std::string> valid;
+      for (auto& s : seen_keys_)
+        if (std::find(valid.begin(), valid.end(), s) == valid.end()) valid.push_back(s);
       fail(k, "unknown key (valid keys here: " + join(valid) + ")");
     }
   }
+}
+
+void Config::expect_keys(const std::vector<std::string>& keys) {
+  for (auto& k : keys) allow(k);
+  finish();
 }
 
 Config load_config(const std::string& file, MPI_Comm comm) {

@@ -159,7 +159,9 @@ void compute_wls(const NeighborList& nl, const WlsOptions& opt, Stencils& st) {
     Real cond = 0, cond1 = 0;
     bool ok2 = nv >= opt.min_neighbors && cholesky_solve(T, M, rhs.data(), nv, cond) &&
                cond < opt.max_condition;
-    bool ok1 = nv >= kDim && cholesky_solve(kDim, M1, rhs1.data(), nv, cond1) && cond1 < opt.max_condition;
+    // First order needs a neighbourhood that is not nearly one-sided in a line: at least
+    // kDim + 1 neighbours and a well-conditioned 2x2 fit; else the particle moves ballistically.
+    bool ok1 = nv >= kDim + 1 && cholesky_solve(kDim, M1, rhs1.data(), nv, cond1) && cond1 < opt.max_condition_first;
     if (!ok2) {
       st.fallback[i] = 1;
       ++st.n_fallback;

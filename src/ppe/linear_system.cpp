@@ -21,6 +21,7 @@ struct LinearSystem::Impl {
   Vec b = nullptr, x = nullptr;
   KSP ksp = nullptr;
   int n_local = -1;
+  void make_ksp();
   ~Impl() {
     if (A) MatDestroy(&A);
     if (b) VecDestroy(&b);
@@ -57,9 +58,14 @@ LinearSystem::LinearSystem(MPI_Comm comm, const std::string& prefix,
     PetscOptionsGetString(nullptr, nullptr, name.c_str(), buf, sizeof(buf), &has);
     options_.push_back({o.first, has ? std::string(buf) : o.second});
   }
-  CPM_PETSC(KSPCreate(comm, &impl_->ksp));
-  CPM_PETSC(KSPSetOptionsPrefix(impl_->ksp, prefix.c_str()));
-  CPM_PETSC(KSPSetFromOptions(impl_->ksp));
+  impl_->make_ksp();
+}
+
+void LinearSystem::Impl::make_ksp() {
+  if (ksp) KSPDestroy(&ksp);
+  CPM_PETSC(KSPCreate(comm, &ksp));
+  CPM_PETSC(KSPSetOptionsPrefix(ksp, prefix.c_str()));
+  CPM_PETSC(KSPSetFromOptions(ksp));
 }
 
 LinearSystem::~LinearSystem() = default;
@@ -78,6 +84,7 @@ void LinearSystem::set_pattern(int n_rows_local, const std::vector<std::int64_t>
     if (m.x) VecDestroy(&m.x);
     CPM_PETSC(MatCreateVecs(m.A, &m.x, &m.b));
     m.n_local = n_rows_local;
+    m.make_ksp();  // a KSP cannot change its operator's local sizes
   }
 }
 

@@ -40,7 +40,9 @@ class Shifting : public Part {
     std::vector<Real> shift((size_t)n * kDim, 0.0), vnew(v, v + (size_t)n * kDim);
     Real img[kDim];
     for (int i = 0; i < n; ++i) {
-      if (kind[i] != (int)Kind::Fluid) continue;
+      // Splash particles (second-order fit refused) are left alone: their few, close neighbours
+      // would give large shifts and a meaningless velocity gradient.
+      if (kind[i] != (int)Kind::Fluid || st.fallback[i]) continue;
       Real sum[kDim] = {}, rbar = 0;
       int m = 0;
       for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e) {
@@ -65,9 +67,10 @@ class Shifting : public Part {
       if (len > max_shift_ * L0)
         for (int d = 0; d < kDim; ++d) dr[d] *= max_shift_ * L0 / len;
       for (int d = 0; d < kDim; ++d) shift[(size_t)i * kDim + d] = dr[d];
-      if (!correct_) continue;
-      // Taylor correction with the gradient of the new velocity (first order at the surface).
-      const std::vector<Real>& a = surf[i] ? st.grad1 : st.grad;
+      // Taylor correction of the velocity, interior particles only: at the surface one-sided
+      // gradients across a splash would inject momentum.
+      if (!correct_ || surf[i]) continue;
+      const std::vector<Real>& a = st.grad;
       for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e) {
         if (!st.valid[e]) continue;
         const Real* vj = &v[(size_t)nl.index[e] * kDim];

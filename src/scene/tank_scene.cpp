@@ -61,6 +61,7 @@ StepParams read_params(Config& cfg, Real L0) {
   p.first_order_surface_gradient =
       nc.get_string("surface_gradient", "first", {"first", "second"}) == "first";
   p.wall_min_distance = nc.get_double("wall_min_distance", 0.25, 0.0, 0.5) * p.L0;
+  p.max_speed = nc.get_double("max_speed", 0.0, 0.0);
   nc.finish();
   if (p.arc_radius * 2 >= p.re)
     nc.fail("arc_radius", "2 x arc_radius must be below influence_radius (both in units of the spacing)");
@@ -74,11 +75,13 @@ StepParams read_params(Config& cfg, Real L0) {
 }  // namespace
 
 std::unique_ptr<Simulation> build_scene(Config& cfg, MPI_Comm comm, const std::string& output_override,
-                                        RunSettings& run) {
+                                        RunSettings& run, long max_steps_override) {
   int rank, size;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
   run.input_file = cfg.file();
+  cfg.expect_keys({"scene", "domain", "particles", "fluid", "walls", "physics", "time", "cpm", "parallel",
+                   "ppe", "parts", "output"});
   cfg.get_string("scene", "tank");
   Config pc = cfg.child("particles");
   const Real L0 = pc.require_double("spacing", 1e-6, 10.0);
@@ -86,6 +89,7 @@ std::unique_ptr<Simulation> build_scene(Config& cfg, MPI_Comm comm, const std::s
   long seed = pc.get_int("seed", 1, 0);
   pc.finish();
   StepParams p = read_params(cfg, L0);
+  if (max_steps_override > 0) p.max_steps = max_steps_override;
 
   Config dc = cfg.child("domain");
   Vec dlo = dc.require_vec("lo"), dhi = dc.require_vec("hi");
@@ -150,9 +154,8 @@ std::unique_ptr<Simulation> build_scene(Config& cfg, MPI_Comm comm, const std::s
   // Parts the scene lists, in the order of the registry, each built only when named.
   PartContext ctx{sim->params(), run, std::filesystem::path(cfg.file()).parent_path().string()};
   Config parts = cfg.child("parts");
-  std::vector<std::string> valid;
   for (auto& entry : builtin_parts()) {
-    valid.push_back(entry.name);
+    parts.allow(entry.name);
     if (!parts.has(entry.name)) continue;
     Config pcfg = parts.child(entry.name);
     sim->add_part(entry.make(pcfg, ctx));

@@ -244,6 +244,14 @@ void Simulation::check_health() {
     if (!ok) bad.push_back(i);
   }
   if (any_rank(!bad.empty(), comm_)) fail("NaN or Inf in position, velocity or pressure", bad);
+  if (p_.max_speed > 0) {
+    for (int i = 0; i < n; ++i) {
+      Real v2 = 0;
+      for (int d = 0; d < kDim; ++d) v2 += v[(size_t)i * kDim + d] * v[(size_t)i * kDim + d];
+      if (v2 > p_.max_speed * p_.max_speed) bad.push_back(i);
+    }
+    if (any_rank(!bad.empty(), comm_)) fail("particle speed above cpm.max_speed", bad);
+  }
   for (int i = 0; i < n; ++i)
     if (grid_.cell_of(&x[(size_t)i * kDim]) < 0) bad.push_back(i);
   if (any_rank(!bad.empty(), comm_)) fail("particles left the domain box", bad);

@@ -44,8 +44,13 @@ class Config {
   // All (key, scalar-as-string) pairs of a mapping whose keys are free (e.g. ppe options).
   std::vector<std::pair<std::string, std::string>> free_map(const std::string& key);
 
-  // Throws if the mapping has keys that were never read.
+  // Throws if the mapping has keys that were never read (or allowed).
   void finish() const;
+  // Declares keys as valid without reading them (listed by finish's message).
+  void allow(const std::string& key) { seen_keys_.push_back(key); }
+  // Throws at once on a key outside `keys` (so a misspelt section is named before the checks
+  // that its absence would trip); the keys become valid for finish().
+  void expect_keys(const std::vector<std::string>& keys);
 
   [[noreturn]] void fail(const std::string& key, const std::string& msg) const;
   const std::string& file() const { return file_; }

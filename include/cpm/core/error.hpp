@@ -32,5 +32,6 @@ inline bool any_rank(bool flag, MPI_Comm comm) {
 constexpr int kExitOk = 0;
 constexpr int kExitInput = 2;
 constexpr int kExitRunFailure = 3;
+constexpr int kExitInternal = 4;
 
 }  // namespace cpm

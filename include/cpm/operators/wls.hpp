@@ -24,6 +24,7 @@ struct WlsOptions {
   Real scale = 0;    // offset scaling (L0)
   Weight weight = Weight::Quadratic;
   Real max_condition = 1e10;  // above this the second-order fit is refused (fallback)
+  Real max_condition_first = 1e4;  // the same for the first-order (fallback) gradient
   int min_neighbors = kTaylor;
 };
 

@@ -19,6 +19,6 @@ struct RunSettings {
 // numerics, parts, output), validates it strictly, creates the particles and the parts the scene
 // lists, and initialises the simulation. output_override (from --output) wins over output.dir.
 std::unique_ptr<Simulation> build_scene(Config& cfg, MPI_Comm comm, const std::string& output_override,
-                                        RunSettings& run);
+                                        RunSettings& run, long max_steps_override = -1);
 
 }  // namespace cpm

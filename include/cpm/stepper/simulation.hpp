@@ -33,6 +33,7 @@ struct StepParams {
   Real t_end = 0;
   long max_steps = -1;
   Real repartition_imbalance = 1.25;
+  Real max_speed = 0;  // [m/s]; a faster particle stops the run (0: no limit)
 };
 
 struct StepStats {

@@ -1,0 +1,5 @@
+cpm_case(case_bad_inputs cases/check_bad_inputs.py)
+cpm_case(case_leave_out cases/check_leave_out.py)
+cpm_case(case_inputs_smoke cases/check_inputs_smoke.py)
+cpm_case(case_hydrostatic cases/check_hydrostatic.py)
+cpm_case(case_dambreak cases/check_dambreak.py)
