@@ -40,10 +40,16 @@ int main(int argc, char** argv) {
       file = a;
     } else if (a.size() > 4 && a.substr(a.size() - 4) == ".yml" && file.empty()) {
       file = a;
+    } else if (a.rfind("--", 0) == 0) {
+      usage_error = true;  // a misspelt option of ours, not a PETSc option (those take one dash)
     } else if (a[0] == '-') {
       // A PETSc option; its value (if any) follows.
       petsc_args.push_back(argv[i]);
-      if (i + 1 < argc && argv[i + 1][0] != '-' && std::string(argv[i + 1]).find(".yaml") == std::string::npos)
+      std::string next = i + 1 < argc ? argv[i + 1] : "";
+      auto is_input = [](const std::string& n) {
+        return n.find(".yaml") != std::string::npos || n.find(".yml") != std::string::npos;
+      };
+      if (!next.empty() && next[0] != '-' && !is_input(next))
         petsc_args.push_back(argv[++i]);
     } else {
       usage_error = true;

@@ -1,7 +1,9 @@
 #include "cpm/config/config.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
+#include <type_traits>
 #include <sstream>
 
 #include "cpm/core/error.hpp"
@@ -35,9 +37,20 @@ void Config::mark(const std::string& key) {
   seen_keys_.push_back(key);
 }
 
+// Numbers are kept with 12 significant digits, so used_config.yaml shows 0.1, not
+// 0.10000000000000001.
+static std::string short_number(double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.12g", v);
+  return b;
+}
+
 template <class T>
 void Config::record(const std::string& key, const T& v) {
-  used_here_[key] = v;
+  if constexpr (std::is_same_v<T, double>)
+    used_here_[key] = short_number(v);
+  else
+    used_here_[key] = v;
 }
 
 YAML::Node Config::scalar(const std::string& key, const char* what) const {
@@ -165,7 +178,7 @@ Vec Config::get_vec(const std::string& key, const Vec& def) {
     }
   }
   YAML::Node out(YAML::NodeType::Sequence);
-  for (int d = 0; d < kDim; ++d) out.push_back(v[d]);
+  for (int d = 0; d < kDim; ++d) out.push_back(short_number(v[d]));
   out.SetStyle(YAML::EmitterStyle::Flow);
   used_here_[key] = out;
   return v;
@@ -193,7 +206,7 @@ std::vector<double> Config::get_double_list(const std::string& key,
     }
   }
   YAML::Node out(YAML::NodeType::Sequence);
-  for (double x : v) out.push_back(x);
+  for (double x : v) out.push_back(short_number(x));
   out.SetStyle(YAML::EmitterStyle::Flow);
   used_here_[key] = out;
   return v;

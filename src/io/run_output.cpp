@@ -12,6 +12,7 @@ void write_used_config(const Config& cfg, const RunSettings& run, MPI_Comm comm)
   MPI_Comm_rank(comm, &rank);
   if (rank != 0) return;
   YAML::Emitter em;
+  em.SetDoublePrecision(12);
   em << cfg.used();
   std::string tmp = run.output_dir + "/used_config.yaml.tmp";
   {

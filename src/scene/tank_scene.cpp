@@ -33,8 +33,11 @@ StepParams read_params(Config& cfg, Real L0) {
   Config tc = cfg.child("time");
   p.t_end = tc.require_double("end", 1e-9, 1e9);
   p.max_steps = tc.get_int("max_steps", -1, -1);
+  if (p.max_steps == 0) tc.fail("max_steps", "must be a positive number of steps, or -1 for no limit");
   const bool has_dt = tc.has("dt"), has_c = tc.has("courant");
   if (has_dt && has_c) tc.fail("dt", "give either time.dt (fixed step) or time.courant (adaptive), not both");
+  if (has_dt && tc.has("dt_max"))
+    tc.fail("dt_max", "applies only to the adaptive step (time.courant); with a fixed time.dt leave it out");
   if (has_dt) {
     p.fixed_dt = true;
     p.dt = tc.require_double("dt", 1e-12, 10.0);
@@ -89,7 +92,10 @@ std::unique_ptr<Simulation> build_scene(Config& cfg, MPI_Comm comm, const std::s
   long seed = pc.get_int("seed", 1, 0);
   pc.finish();
   StepParams p = read_params(cfg, L0);
-  if (max_steps_override > 0) p.max_steps = max_steps_override;
+  if (max_steps_override > 0) {
+    p.max_steps = max_steps_override;
+    cfg.used()["time"]["max_steps"] = max_steps_override;
+  }
 
   Config dc = cfg.child("domain");
   Vec dlo = dc.require_vec("lo"), dhi = dc.require_vec("hi");
@@ -144,7 +150,10 @@ std::unique_ptr<Simulation> build_scene(Config& cfg, MPI_Comm comm, const std::s
   Config oc = cfg.child("output");
   std::string stem = std::filesystem::path(cfg.file()).stem().string();
   run.output_dir = oc.get_string("dir", "output/" + stem);
-  if (!output_override.empty()) run.output_dir = output_override;
+  if (!output_override.empty()) {
+    run.output_dir = output_override;
+    cfg.used()["output"]["dir"] = output_override;
+  }
   run.log_interval = oc.get_int("log_interval", 50, 0);
   run.diagnostics_interval = oc.get_int("diagnostics_interval", 10, 1);
   oc.finish();

@@ -314,9 +314,11 @@ void Simulation::run(long log_interval) {
   const double start = wall_time();
   while ((p_.t_end <= 0 || t_ < p_.t_end - 1e-12 * p_.t_end) && (p_.max_steps < 0 || step_ < p_.max_steps)) {
     step();
-    if (log_interval > 0 && (step_ % log_interval == 0 || t_ >= p_.t_end - 1e-12 * p_.t_end)) {
+    const bool last = t_ >= p_.t_end - 1e-12 * p_.t_end || (p_.max_steps >= 0 && step_ >= p_.max_steps);
+    if (log_interval > 0 && (step_ % log_interval == 0 || last)) {
       double per = (wall_time() - start) / std::max<long>(1, step_);
       double remaining = dt_ > 0 ? (p_.t_end - t_) / dt_ : 0;
+      if (p_.max_steps >= 0) remaining = std::min(remaining, (double)(p_.max_steps - step_));
       log_info("step %6ld  t %.5f  dt %.3e  N %ld  ksp %3d res %.2e  |v|max %.3e  vol.err %.2e  "
                "surf %ld  %.3f s/step  ETA %.0f s",
                step_, t_, dt_, n_global(), stats_.solve.iterations, stats_.solve.residual, stats_.vmax,
