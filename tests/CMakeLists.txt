@@ -45,3 +45,6 @@ endfunction()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cases_list.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/cases_list.cmake)
 endif()
+
+cpm_unit(test_goring)
+cpm_mpi_test(test_goring 1)

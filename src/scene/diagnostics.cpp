@@ -32,7 +32,9 @@ class Diagnostics : public Part {
     const Real* v = ps.real(ps.vel);
     const Real m = sim.params().rho * std::pow(sim.params().L0, kDim);
     double e[2] = {0, 0};
+    const std::int64_t* kind = ps.integer(ps.kind);
     for (int i = 0; i < ps.n_local(); ++i) {
+      if (kind[i] != (int)Kind::Fluid) continue;
       double v2 = 0, gx = 0;
       for (int d = 0; d < kDim; ++d) {
         v2 += v[(size_t)i * kDim + d] * v[(size_t)i * kDim + d];

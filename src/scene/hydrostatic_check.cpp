@@ -39,8 +39,9 @@ class HydrostaticCheck : public Part {
     MPI_Allreduce(top, gtop, 2, MPI_DOUBLE, MPI_SUM, sim.comm());
     const double y_top = gtop[1] > 0 ? gtop[0] / gtop[1] : 0;
     double acc[3] = {0, 0, 0};  // sum err^2, count, max |err|
+    const std::int64_t* kind = ps.integer(ps.kind);
     for (int i = 0; i < ps.n_local(); ++i) {
-      if (surf[i]) continue;
+      if (surf[i] || kind[i] != (int)Kind::Fluid) continue;
       double e = p[i] - rho * g * (y_top - x[(size_t)i * kDim + 1]);
       acc[0] += e * e;
       acc[1] += 1;

@@ -51,7 +51,9 @@ class SurgeFront : public Part {
     const Stencils& st = sim.stencils();
     const Real* x = ps.real(ps.pos);
     Real front = -1e300;
+    const std::int64_t* kind = ps.integer(ps.kind);
     for (int i = 0; i < ps.n_local(); ++i) {
+      if (kind[i] != (int)Kind::Fluid) continue;
       int real_nb = 0;
       for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e) real_nb += st.valid[e] && nl.mask[e] == 0;
       if (real_nb >= min_nb_) front = std::max(front, x[(size_t)i * kDim]);

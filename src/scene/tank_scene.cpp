@@ -187,6 +187,10 @@ std::unique_ptr<Simulation> build_scene(Config& cfg, MPI_Comm comm, const std::s
       for (int i = 0; i < nx; ++i, ++gid) {
         if (gid % size != rank) continue;
         Real x = b.lo[0] + (i + 0.5) * L0, y = b.lo[1] + (j + 0.5) * L0;
+        Real pt[2] = {x, y};
+        bool excluded = false;
+        for (auto& part : sim->parts()) excluded = excluded || part->excludes_fluid(pt);
+        if (excluded) continue;
         if (perturb > 0) {
           x += perturb * L0 * hashed_uniform(gid, 0, seed);
           y += perturb * L0 * hashed_uniform(gid, 1, seed);
@@ -196,11 +200,19 @@ std::unique_ptr<Simulation> build_scene(Config& cfg, MPI_Comm comm, const std::s
         ids.push_back(gid);
       }
   }
+  const size_t n_fluid_here = ids.size();
+  std::vector<Real> fixed;
+  for (auto& part : sim->parts()) part->fixed_particles(sim->params(), fixed);
+  for (size_t f = 0; f < fixed.size() / kDim; ++f, ++gid) {
+    if (gid % size != rank) continue;
+    for (int d = 0; d < kDim; ++d) xs.push_back(fixed[f * kDim + d]);
+    ids.push_back(gid);
+  }
   ps.resize_local((int)ids.size());
   for (size_t i = 0; i < ids.size(); ++i) {
     for (int d = 0; d < kDim; ++d) ps.real(ps.pos)[i * kDim + d] = xs[i * kDim + d];
     ps.integer(ps.gid)[i] = ids[i];
-    ps.integer(ps.kind)[i] = (int)Kind::Fluid;
+    ps.integer(ps.kind)[i] = (int)(i < n_fluid_here ? Kind::Fluid : Kind::Fixed);
   }
   if (rank == 0) std::filesystem::create_directories(run.output_dir);
   MPI_Barrier(comm);

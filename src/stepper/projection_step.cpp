@@ -41,7 +41,11 @@ void Simulation::step() {
     for (auto* part : hook_force_) part->add_force(*this, acc_);
     const std::int64_t* kind = ps_.integer(ps_.kind);
     for (int i = 0; i < n; ++i) {
-      if (kind[i] != (int)Kind::Fluid) continue;
+      if (kind[i] != (int)Kind::Fluid) {
+        // A fixed particle's v* is dt g, like a mirror's: still water then has div v* = 0.
+        for (int d = 0; d < kDim; ++d) vs[(size_t)i * kDim + d] = dt_ * p_.gravity[d];
+        continue;
+      }
       for (int d = 0; d < kDim; ++d) {
         size_t k = (size_t)i * kDim + d;
         vs[k] = v[k] + dt_ * acc_[k];
@@ -97,8 +101,10 @@ void Simulation::evaluate_at_current_positions() {
   long loc[3] = {0, st_.n_fallback, 0};
   double vol = 0;
   for (int i = 0; i < ps_.n_local(); ++i) {
-    // A particle whose second-order fit was refused gets p = 0 like a surface particle.
+    // A particle whose second-order fit was refused gets p = 0 like a surface particle; fixed
+    // particles never do.
     if (st_.fallback[i]) surface_[i] = 1;
+    if (kind[i] != (int)Kind::Fluid) surface_[i] = 0;
     sf[i] = surface_[i];
     if (kind[i] != (int)Kind::Fluid) continue;
     if (surface_[i]) {
@@ -136,10 +142,15 @@ void Simulation::solve_pressure() {
     std::fill(coo_values_.begin(), coo_values_.end(), 0.0);
     Real img[kDim];
     // Local row index k of owned fluid particle i: rows are contiguous in particle order.
+    const std::int64_t* kind = ps_.integer(ps_.kind);
     int k = 0;
     for (int i = 0; i < n; ++i) {
       if (row[i] < 0) continue;
       const int kk = k++;
+      if (kind[i] != (int)Kind::Fluid) {
+        fixed_row(i, kk);
+        continue;
+      }
       if (sf[i]) {
         coo_values_[coo_diag_[i]] = 1.0;
         rhs_[kk] = 0.0;
@@ -186,6 +197,34 @@ void Simulation::solve_pressure() {
     if (p_.clamp_negative_pressure && val < 0) val = 0;
     p[i] = val;
   }
+}
+
+// Row of a fixed (structure) particle k: its pressure extrapolated from the fluid around it
+// with the hydrostatic Neumann condition dp/dn = rho g.n (Ren et al. 2019):
+//   p_k = sum_j w_j (p_j + rho g.(x_k - x_j)) / sum_j w_j     over fluid neighbours j (and images)
+// With no fluid near, p_k = 0.
+void Simulation::fixed_row(int i, int kk) {
+  const Real* x = ps_.real(ps_.pos);
+  const std::int64_t* kind = ps_.integer(ps_.kind);
+  const std::int64_t* sf = ps_.integer(h_surface);
+  Real wsum = 0;
+  for (int e = nl_.offset[i]; e < nl_.offset[i + 1]; ++e)
+    if (st_.valid[e] && kind[nl_.index[e]] == (int)Kind::Fluid) wsum += weight_value(p_.wls.weight, st_.r[e], p_.re);
+  coo_values_[coo_diag_[i]] = 1.0;
+  rhs_[kk] = 0.0;
+  if (wsum <= 0) return;
+  Real b = 0;
+  for (int e = nl_.offset[i]; e < nl_.offset[i + 1]; ++e) {
+    const int j = nl_.index[e];
+    if (!st_.valid[e] || kind[j] != (int)Kind::Fluid) continue;
+    const Real w = weight_value(p_.wls.weight, st_.r[e], p_.re) / wsum;
+    Real gdx = 0;  // g.(x_k - x_j'), x_j' - x_k = dx
+    for (int d = 0; d < kDim; ++d) gdx -= p_.gravity[d] * st_.dx[(size_t)e * kDim + d];
+    b += w * p_.rho * gdx;
+    if (nl_.mask[e]) b += w * walls_.image_pressure_offset(nl_.mask[e], &x[(size_t)j * kDim], p_.rho, p_.gravity);
+    if (coo_slot_[e] >= 0 && !sf[j]) coo_values_[coo_slot_[e]] -= w;
+  }
+  rhs_[kk] = b;
 }
 
 void Simulation::correct_and_move() {

@@ -79,17 +79,17 @@ void Simulation::initialize(const CellGrid& grid) {
 }
 
 void Simulation::assign_rows() {
+  // One unknown per particle: fluid particles carry the PPE, fixed (structure) particles the
+  // Neumann condition (projection_step.cpp, fixed rows).
   std::int64_t* row = ps_.integer(h_row);
-  const std::int64_t* kind = ps_.integer(ps_.kind);
-  long n = 0;
-  for (int i = 0; i < ps_.n_local(); ++i) n += kind[i] == (int)Kind::Fluid;
+  long n = ps_.n_local();
   long begin = 0;
   MPI_Exscan(&n, &begin, 1, MPI_LONG, MPI_SUM, comm_);
   int rank;
   MPI_Comm_rank(comm_, &rank);
   if (rank == 0) begin = 0;
   long r = begin;
-  for (int i = 0; i < ps_.n_local(); ++i) row[i] = kind[i] == (int)Kind::Fluid ? r++ : -1;
+  for (int i = 0; i < ps_.n_local(); ++i) row[i] = r++;
   n_rows_local_ = (int)n;
 }
 

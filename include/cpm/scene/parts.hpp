@@ -11,5 +11,11 @@ std::unique_ptr<Part> make_shifting(Config&, const PartContext&);
 std::unique_ptr<Part> make_surge_front(Config&, const PartContext&);
 std::unique_ptr<Part> make_hydrostatic_check(Config&, const PartContext&);
 std::unique_ptr<Part> make_diagnostics(Config&, const PartContext&);
+std::unique_ptr<Part> make_wavemaker(Config&, const PartContext&);
+std::unique_ptr<Part> make_structures(Config&, const PartContext&);
+std::unique_ptr<Part> make_gauges(Config&, const PartContext&);
+std::unique_ptr<Part> make_sections(Config&, const PartContext&);
+std::unique_ptr<Part> make_tracers(Config&, const PartContext&);
+std::unique_ptr<Part> make_snapshots(Config&, const PartContext&);
 
 }  // namespace cpm

@@ -8,6 +8,7 @@
 namespace cpm {
 
 class Simulation;
+struct StepParams;
 
 // A part of a scene (viscosity, shifting, a diagnostic, a wavemaker...). It is built only when
 // the scene's YAML lists it. In setup it registers the fields, phases and walls it needs and
@@ -24,6 +25,10 @@ class Part {
   };
   virtual ~Part() = default;
   virtual const char* name() const = 0;
+  // Scene building (before set-up, every rank alike): fixed particles this part adds (flat
+  // x, y list), and whether a fluid lattice point at x is left out because the part occupies it.
+  virtual void fixed_particles(const StepParams&, std::vector<Real>& xy) const {}
+  virtual bool excludes_fluid(const Real* x) const { return false; }
   // Collective. Called once, after the particles exist and before the first step.
   virtual unsigned setup(Simulation& sim) = 0;
   virtual void pre_step(Simulation&) {}

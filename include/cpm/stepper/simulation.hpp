@@ -139,6 +139,7 @@ class Simulation {
   void choose_dt();
   void evaluate_at_current_positions();
   void solve_pressure();
+  void fixed_row(int i, int kk);
   void correct_and_move();
   void check_health();
   [[noreturn]] void fail(const std::string& what, const std::vector<int>& bad_local);

@@ -1,0 +1,53 @@
+# Ren, Luo & Lin (2019): solitary wave (H = 0.07 m, h = 0.14 m) over a submerged breakwater
+# (0.02 m wide, 0.10 m high), the paper's case: L0 = 0.0025 m, fixed dt = 5e-4 s, 5 s.
+# Coordinates as in the paper: x = 0 at the breakwater's seaward face, paddle home at x = -2.5 m,
+# end wall at x = 4.0 m (flume length 6.5 m); y = 0 on the bed.
+scene: solitary wave over a submerged breakwater (Ren et al. 2019)
+domain: {lo: [-2.55, -0.05], hi: [4.05, 0.45]}
+particles: {spacing: 0.0025}
+fluid:
+  - {lo: [-2.5, 0.0], hi: [4.0, 0.14]}
+walls:
+  - {name: bed, point: [0.0, 0.0], normal: [0.0, 1.0]}
+  - {name: paddle, point: [-2.5, 0.0], normal: [1.0, 0.0]}
+  - {name: end, point: [4.0, 0.0], normal: [-1.0, 0.0]}
+physics: {density: 1000.0, gravity: [0.0, -9.81]}
+time: {end: 5.0, dt: 5.0e-4}
+cpm: {max_speed: 5.0}
+parts:
+  wavemaker: {wall: paddle, depth: 0.14, height: 0.07, start_time: 0.0}
+  structures:
+    blocks:
+      - {name: breakwater, x: 0.0, width: 0.02, height: 0.10}
+  viscosity: {nu: 1.0e-6}
+  shifting: {beta: 0.02}
+  gauges:
+    still_water_level: 0.14
+    interval: 0.005
+    points:
+      - {name: E1, x: -0.657}
+      - {name: E2, x: 0.010}
+      - {name: E3, x: 0.357}
+    transmission: {incident: E1, transmitted: E3, reflection_window: [0.4, 2.0]}
+  sections:
+    interval: 0.02
+    lines:
+      - {name: V1, x: 0.06, y_min: 0.0025, y_max: 0.22, points: 45}
+      - {name: V2, x: 0.10, y_min: 0.0025, y_max: 0.22, points: 45}
+      - {name: V3, x: 0.14, y_min: 0.0025, y_max: 0.22, points: 45}
+  tracers:
+    interval: 0.01
+    points:   # the paper's eight, by initial position (seaward, toe, lee side; see docs/flume.md)
+      - {name: P1, position: [-0.06, 0.05]}
+      - {name: P2, position: [-0.02, 0.05]}
+      - {name: P3, position: [-0.06, 0.006]}
+      - {name: P4, position: [-0.006, 0.006]}
+      - {name: P5, position: [0.03, 0.05]}
+      - {name: P6, position: [0.07, 0.05]}
+      - {name: P7, position: [0.026, 0.006]}
+      - {name: P8, position: [0.07, 0.006]}
+  snapshots:
+    times: [2.2, 2.34, 2.48, 2.62, 2.76]
+    window_lo: [-0.4, -0.01]
+    window_hi: [0.6, 0.4]
+output: {log_interval: 500, diagnostics_interval: 20}

@@ -1,0 +1,166 @@
+// Wave gauges: free-surface elevation eta(t) at fixed x (Ren et al. 2019, E1-E3), and the
+// transmission and reflection coefficients from them (numerics reference, Section 8).
+// eta at x_g: the weighted mean height of upward-facing free-surface fluid particles within
+// 1.5 L0 of x_g (weights 1 - |x - x_g| / 1.5 L0), plus L0/2 (the particle centre lies half a
+// spacing below the surface it represents), minus the still-water level. NaN where no surface
+// particle is near (a dry gauge).
+#include <cmath>
+#include <cstdio>
+
+#include "cpm/core/error.hpp"
+#include "cpm/core/log.hpp"
+#include "cpm/scene/parts.hpp"
+#include "cpm/stepper/simulation.hpp"
+
+namespace cpm {
+
+class Gauges : public Part {
+ public:
+  Gauges(Config& cfg, const PartContext& ctx) : path_(ctx.run.output_dir + "/gauges.csv") {
+    swl_ = cfg.require_double("still_water_level");
+    interval_ = cfg.get_double("interval", 0.005, 0.0, 1e3);
+    for (auto& g : cfg.child_list("points")) {
+      names_.push_back(g.require_string("name"));
+      xs_.push_back(g.require_double("x"));
+      g.finish();
+    }
+    if (names_.empty()) cfg.fail("points", "is required: a list of {name, x}");
+    if (cfg.has("transmission")) {
+      Config t = cfg.child("transmission");
+      incident_ = index_of(t, "incident", t.require_string("incident"));
+      transmitted_ = index_of(t, "transmitted", t.require_string("transmitted"));
+      auto w = t.get_double_list("reflection_window", {0.4, 2.0});
+      if (w.size() != 2 || w[1] <= w[0]) t.fail("reflection_window", "must be [start, end] in seconds after the incident crest, end > start");
+      refl_lo_ = w[0];
+      refl_hi_ = w[1];
+      t.finish();
+    }
+  }
+  const char* name() const override { return "gauges"; }
+  unsigned setup(Simulation& sim) override {
+    MPI_Comm_rank(sim.comm(), &rank_);
+    if (rank_ == 0) {
+      f_ = std::fopen(path_.c_str(), "w");
+      if (f_) {
+        std::fprintf(f_, "# free-surface elevation eta [m] above the still-water level %g m\ntime", swl_);
+        for (auto& n : names_) std::fprintf(f_, ",%s", n.c_str());
+        std::fprintf(f_, "\n");
+      }
+    }
+    return kPostStep;
+  }
+  ~Gauges() override {
+    if (f_) std::fclose(f_);
+  }
+  void post_step(Simulation& sim) override {
+    if (sim.step_count() == 0 || sim.time() + 1e-12 < next_) return;
+    next_ = sim.time() + interval_;
+    const ParticleStore& ps = sim.particles();
+    const Real* x = ps.real(ps.pos);
+    const std::int64_t* kind = ps.integer(ps.kind);
+    const auto& surf = sim.surface();
+    const auto& nrm = sim.surface_normal();
+    const Real L0 = sim.params().L0, win = 1.5 * L0;
+    const size_t ng = xs_.size();
+    std::vector<double> acc(2 * ng, 0.0), glob(2 * ng);
+    for (int i = 0; i < ps.n_local(); ++i) {
+      if (kind[i] != (int)Kind::Fluid || !surf[i] || nrm[(size_t)i * kDim + 1] < 0.3) continue;
+      for (size_t g = 0; g < ng; ++g) {
+        Real d = std::fabs(x[(size_t)i * kDim] - xs_[g]);
+        if (d >= win) continue;
+        Real w = 1 - d / win;
+        acc[2 * g] += w * x[(size_t)i * kDim + 1];
+        acc[2 * g + 1] += w;
+      }
+    }
+    MPI_Allreduce(acc.data(), glob.data(), (int)acc.size(), MPI_DOUBLE, MPI_SUM, sim.comm());
+    std::vector<double> eta(ng);
+    for (size_t g = 0; g < ng; ++g)
+      eta[g] = glob[2 * g + 1] > 0 ? glob[2 * g] / glob[2 * g + 1] + 0.5 * L0 - swl_ : NAN;
+    times_.push_back(sim.time());
+    series_.push_back(eta);
+    if (rank_ == 0 && f_) {
+      std::fprintf(f_, "%.6f", sim.time());
+      for (double e : eta) std::fprintf(f_, ",%.6e", e);
+      std::fprintf(f_, "\n");
+      std::fflush(f_);
+    }
+  }
+  // Largest eta of gauge g within [t0, t1], refined by a parabola through the neighbours.
+  void crest(size_t g, double t0, double t1, double& height, double& time) const {
+    height = NAN;
+    time = NAN;
+    long best = -1;
+    for (size_t k = 0; k < times_.size(); ++k) {
+      if (times_[k] < t0 || times_[k] > t1 || std::isnan(series_[k][g])) continue;
+      if (best < 0 || series_[k][g] > series_[best][g]) best = (long)k;
+    }
+    if (best < 0) return;
+    height = series_[best][g];
+    time = times_[best];
+    if (best > 0 && best + 1 < (long)times_.size()) {
+      double a = series_[best - 1][g], b = series_[best][g], c = series_[best + 1][g];
+      double den = a - 2 * b + c;
+      if (!std::isnan(a + c) && den < 0) {
+        double s = 0.5 * (a - c) / den;
+        height = b - 0.25 * (a - c) * s;
+        time = times_[best] + s * (times_[best + 1] - times_[best]);
+      }
+    }
+  }
+  void finish(Simulation&, Json& out) override {
+    if (times_.empty()) return;
+    const double tmax = times_.back();
+    Json crests;
+    for (size_t g = 0; g < names_.size(); ++g) {
+      double h, t;
+      crest(g, 0, tmax, h, t);
+      Json c;
+      c.set("crest_height", h);
+      c.set("crest_time", t);
+      c.set("x", xs_[g]);
+      crests.set(names_[g], c);
+    }
+    out.set("crests", crests);
+    if (incident_ < 0) return;
+    double Hi, ti, Ht, tt, Hr, tr;
+    crest(incident_, 0, tmax, Hi, ti);
+    crest(transmitted_, ti, tmax, Ht, tt);
+    crest(incident_, ti + refl_lo_, ti + refl_hi_, Hr, tr);
+    out.set("time_origin", ti);
+    out.set("H_incident", Hi);
+    out.set("H_transmitted", Ht);
+    out.set("H_reflected", Hr);
+    out.set("transmitted_crest_time", tt - ti);
+    out.set("reflected_crest_time", tr - ti);
+    out.set("K_T", Ht / Hi);
+    out.set("K_R", Hr / Hi);
+    kt_ = Ht / Hi;
+    kr_ = Hr / Hi;
+    log_info("cpm: gauges: incident crest %.4f m at %s (t = %.3f s), transmitted %.4f m at %s, "
+             "reflected %.4f m at %+.3f s: K_T = %.3f, K_R = %.3f",
+             Hi, names_[incident_].c_str(), ti, Ht, names_[transmitted_].c_str(), Hr, tr - ti, kt_, kr_);
+  }
+  double K_T() const { return kt_; }
+  double K_R() const { return kr_; }
+
+ private:
+  std::string path_;
+  Real swl_ = 0, interval_ = 0, next_ = 0, refl_lo_ = 0.4, refl_hi_ = 2.0;
+  std::vector<std::string> names_;
+  std::vector<Real> xs_;
+  int incident_ = -1, transmitted_ = -1, rank_ = 0;
+  std::vector<double> times_;
+  std::vector<std::vector<double>> series_;
+  std::FILE* f_ = nullptr;
+  double kt_ = NAN, kr_ = NAN;
+  int index_of(Config& c, const std::string& key, const std::string& n) const {
+    for (size_t g = 0; g < names_.size(); ++g)
+      if (names_[g] == n) return (int)g;
+    c.fail(key, "no gauge named '" + n + "' in gauges.points");
+  }
+};
+
+std::unique_ptr<Part> make_gauges(Config& c, const PartContext& x) { return std::make_unique<Gauges>(c, x); }
+
+}  // namespace cpm

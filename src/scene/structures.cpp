@@ -1,0 +1,118 @@
+// Submerged structures as fixed particles (Ren et al. 2019): rectangles filled with a lattice of
+// fixed particles at the fluid spacing. Their pressure comes from the PPE rows of the fixed
+// particles (the Neumann condition dp/dn = rho g.n, see Simulation::build_fixed_rows); here the
+// geometry, and a guard that counts (and puts back out) any fluid particle found inside.
+#include <cmath>
+
+#include "cpm/core/error.hpp"
+#include "cpm/core/log.hpp"
+#include "cpm/core/timer.hpp"
+#include "cpm/scene/parts.hpp"
+#include "cpm/stepper/simulation.hpp"
+
+namespace cpm {
+
+class Structures : public Part {
+ public:
+  struct Rect {
+    std::string name;
+    Vec lo, hi;
+  };
+  Structures(Config& cfg, const PartContext&) {
+    for (auto& r : cfg.child_list("blocks")) {
+      Rect q;
+      q.name = r.get_string("name", "structure");
+      Real x = r.require_double("x"), w = r.require_double("width", 1e-6), ht = r.require_double("height", 1e-6);
+      Real base = r.get_double("base", 0.0);
+      q.lo = {x, base};
+      q.hi = {x + w, base + ht};
+      r.finish();
+      rects_.push_back(q);
+    }
+    if (rects_.empty()) cfg.fail("blocks", "is required: a list of {x, width, height, base} rectangles");
+  }
+  const char* name() const override { return "structures"; }
+  bool excludes_fluid(const Real* x) const override {
+    for (auto& r : rects_)
+      if (inside(r, x, 0)) return true;
+    return false;
+  }
+  void fixed_particles(const StepParams& p, std::vector<Real>& xy) const override {
+    for (auto& r : rects_) {
+      int nx = std::max(1, (int)std::lround((r.hi[0] - r.lo[0]) / p.L0));
+      int ny = std::max(1, (int)std::lround((r.hi[1] - r.lo[1]) / p.L0));
+      Real dx = (r.hi[0] - r.lo[0]) / nx, dy = (r.hi[1] - r.lo[1]) / ny;
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          xy.push_back(r.lo[0] + (i + 0.5) * dx);
+          xy.push_back(r.lo[1] + (j + 0.5) * dy);
+        }
+    }
+  }
+  unsigned setup(Simulation& sim) override {
+    phase_ = register_phase("structure");
+    min_dist_ = sim.params().wall_min_distance;
+    for (auto& r : rects_)
+      if ((r.hi[0] - r.lo[0]) < 2 * sim.params().L0 || (r.hi[1] - r.lo[1]) < 2 * sim.params().L0)
+        throw InputError("structure '" + r.name + "' is thinner than two particle spacings: refine particles.spacing");
+    return kPostPosition;
+  }
+  // Fluid particles found inside a rectangle are counted and moved to min_dist outside the
+  // nearest face, their normal velocity into the face removed.
+  void post_position(Simulation& sim) override {
+    ScopedPhase ph(phase_);
+    ParticleStore& ps = sim.particles();
+    Real* x = ps.real(ps.pos);
+    Real* v = ps.real(ps.vel);
+    const std::int64_t* kind = ps.integer(ps.kind);
+    long entered = 0;
+    for (int i = 0; i < ps.n_local(); ++i) {
+      if (kind[i] != (int)Kind::Fluid) continue;
+      Real* xi = &x[(size_t)i * kDim];
+      for (auto& r : rects_) {
+        if (!inside(r, xi, min_dist_)) continue;
+        if (inside(r, xi, 0)) ++entered;
+        // Nearest face of the rectangle grown by min_dist.
+        Real best = 1e300;
+        int bd = 0, bs = 0;
+        for (int d = 0; d < kDim; ++d) {
+          Real lo = xi[d] - (r.lo[d] - min_dist_), hi = (r.hi[d] + min_dist_) - xi[d];
+          if (lo < best) { best = lo; bd = d; bs = -1; }
+          if (hi < best) { best = hi; bd = d; bs = +1; }
+        }
+        xi[bd] = bs < 0 ? r.lo[bd] - min_dist_ : r.hi[bd] + min_dist_;
+        Real& vn = v[(size_t)i * kDim + bd];
+        if (vn * bs < 0) vn = 0;
+      }
+    }
+    long g = 0;
+    MPI_Allreduce(&entered, &g, 1, MPI_LONG, MPI_SUM, sim.comm());
+    entered_ += g;
+    if (g > 0 && !warned_) {
+      log_info("cpm: warning: %ld fluid particle(s) entered a structure at t = %.4f s (put back out; counted in summary)", g, sim.time());
+      warned_ = true;
+    }
+  }
+  void finish(Simulation&, Json& out) override {
+    out.set("particles_entered", entered_);
+    std::vector<std::string> names;
+    for (auto& r : rects_) names.push_back(r.name);
+    out.set("blocks", names);
+  }
+
+ private:
+  std::vector<Rect> rects_;
+  Real min_dist_ = 0;
+  long entered_ = 0;
+  bool warned_ = false;
+  PhaseId phase_ = 0;
+  static bool inside(const Rect& r, const Real* x, Real grow) {
+    for (int d = 0; d < kDim; ++d)
+      if (x[d] <= r.lo[d] - grow || x[d] >= r.hi[d] + grow) return false;
+    return true;
+  }
+};
+
+std::unique_ptr<Part> make_structures(Config& c, const PartContext& x) { return std::make_unique<Structures>(c, x); }
+
+}  // namespace cpm
