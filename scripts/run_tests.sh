@@ -5,4 +5,10 @@ cd "$(dirname "$0")/.."
 scripts/setup.sh
 source scripts/mpi_env.sh
 cd build
-ctest --output-on-failure --timeout 1500 "$@"
+# Slow tests (label "slow": the long flat flume, the coarse breakwater case at 1 and 2 ranks)
+# run only with CPM_SLOW=1.
+if [ "${CPM_SLOW:-0}" = 1 ]; then
+  ctest --output-on-failure --timeout 3600 "$@"
+else
+  ctest --output-on-failure --timeout 1500 -LE slow "$@"
+fi

@@ -1,4 +1,8 @@
 # Unit tests (GoogleTest, with MPI where needed) and case tests (cpm runs checked by Python).
+# The case tests read HDF5 with h5py and XDMF with meshio: Debian's python3 has them.
+if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 set(MPIEXEC_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1)
 

@@ -10,6 +10,8 @@
 #include "cpm/core/error.hpp"
 #include "cpm/core/log.hpp"
 #include "cpm/core/timer.hpp"
+#include "cpm/io/checkpoint.hpp"
+#include "cpm/io/outputs.hpp"
 #include "cpm/io/run_output.hpp"
 #include "cpm/scene/scene.hpp"
 
@@ -18,12 +20,15 @@ using namespace cpm;
 static const char* kUsage =
     "usage: cpm FILE.yaml [--output DIR] [--max-steps N] [PETSc options such as -ppe_ksp_type gmres -log_view]\n"
     "  --output DIR     write results to DIR (overrides output.dir of the YAML file)\n"
-    "  --max-steps N    stop after N steps (overrides time.max_steps)\n";
+    "  --max-steps N    stop after N steps (overrides time.max_steps)\n"
+    "  --restart FILE   continue from a checkpoint (any number of ranks)\n"
+    "  --wall-limit S   checkpoint and stop (exit 5) before S seconds of wall time\n";
 
 int main(int argc, char** argv) {
   // Our own arguments are taken out before PETSc reads the rest as its options.
-  std::string file, output;
+  std::string file, output, restart;
   long max_steps = -1;
+  double wall_limit = 0;
   bool usage_error = false;
   std::vector<char*> petsc_args = {argv[0]};
   for (int i = 1; i < argc; ++i) {
@@ -31,6 +36,12 @@ int main(int argc, char** argv) {
     if (a == "--output") {
       if (i + 1 < argc) output = argv[++i];
       else usage_error = true;
+    } else if (a == "--restart") {
+      if (i + 1 < argc) restart = argv[++i];
+      else usage_error = true;
+    } else if (a == "--wall-limit") {
+      if (i + 1 < argc) wall_limit = std::atof(argv[++i]);
+      if (wall_limit <= 0) usage_error = true;
     } else if (a == "--max-steps") {
       if (i + 1 < argc) max_steps = std::atol(argv[++i]);
       if (max_steps <= 0) usage_error = true;
@@ -70,8 +81,20 @@ int main(int argc, char** argv) {
   std::unique_ptr<Simulation> sim;
   RunSettings run;
   try {
-    Config cfg = load_config(file, PETSC_COMM_WORLD);
-    sim = build_scene(cfg, PETSC_COMM_WORLD, output, run, max_steps);
+    std::string text;
+    Config cfg = load_config(file, PETSC_COMM_WORLD, &text);
+    install_stop_signals();
+    SceneHooks hooks;
+    hooks.add_parts = [&](Simulation& s, Config& c, const RunSettings& r) {
+      if (auto p = make_field_output(c, r.output_dir)) s.add_part(std::move(p));
+      s.add_part(make_checkpointer(c, r.output_dir, text, wall_limit));
+    };
+    if (!restart.empty())
+      hooks.load_particles = [&](Simulation& s) {
+        s.set_restart(read_checkpoint(restart, s.particles(), PETSC_COMM_WORLD));
+        log_info("cpm: restart from %s at t = %.6f s, step %ld", restart.c_str(), s.time(), s.step_count());
+      };
+    sim = build_scene(cfg, PETSC_COMM_WORLD, output, run, max_steps, hooks);
     write_used_config(cfg, run, PETSC_COMM_WORLD);
     sim->run(run.log_interval);
     write_summary(*sim, run, wall_time() - t0, "completed");
@@ -82,6 +105,12 @@ int main(int argc, char** argv) {
     if (world_rank() == 0) std::fprintf(stderr, "cpm: run failed: %s\n", e.what());
     if (sim) write_summary(*sim, run, wall_time() - t0, std::string("failed: ") + e.what());
     code = kExitRunFailure;
+  } catch (const StopRequested& s) {
+    if (world_rank() == 0)
+      std::fprintf(stderr, "cpm: stopped (%s) at t = %.6f s, step %ld; continue with --restart %s\n", s.reason.c_str(),
+                   sim->time(), sim->step_count(), s.checkpoint.c_str());
+    write_summary(*sim, run, wall_time() - t0, "stopped: " + s.reason + "; checkpoint " + s.checkpoint);
+    code = kExitCheckpointed;
   } catch (const std::exception& e) {
     // An internal error (PETSc, MPI, memory) may have hit one rank only: abort them all.
     std::fprintf(stderr, "cpm: internal error on rank %d: %s\n", world_rank(), e.what());

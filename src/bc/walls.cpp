@@ -7,6 +7,7 @@ int Walls::add(const Spec& s) {
   motion_.push_back(nullptr);
   disp_.push_back(0);
   vel_.push_back(0);
+  vel_start_.push_back(0);
   acc_.push_back(0);
   int b = planes_.add({s.point, s.normal});
   specs_.back().normal = planes_.plane(b).normal;
@@ -45,7 +46,7 @@ void Walls::image_vstar(ImageMask mask, const Real* u_old, const Vec& g, Real dt
   for (int w = 0; w < size(); ++w) {
     if (!(mask & (1u << w))) continue;
     const Vec& n = planes_.plane(w).normal;
-    Real un = -vel_[w];
+    Real un = -vel_start_[w];
     for (int d = 0; d < kDim; ++d) un += out[d] * n[d];
     for (int d = 0; d < kDim; ++d) out[d] -= 2 * un * n[d];
   }

@@ -212,6 +212,31 @@ std::vector<double> Config::get_double_list(const std::string& key,
   return v;
 }
 
+std::vector<std::string> Config::get_string_list(const std::string& key, const std::vector<std::string>& def,
+                                                 const std::vector<std::string>& allowed) {
+  mark(key);
+  std::vector<std::string> v = def;
+  if (has(key)) {
+    YAML::Node n = node_[key];
+    if (!n.IsSequence()) fail(key, "must be a list of names, e.g. [position, velocity]");
+    v.clear();
+    for (auto item : n) {
+      if (!item.IsScalar()) fail(key, "must be a list of names");
+      v.push_back(item.Scalar());
+    }
+  }
+  for (auto& x : v) {
+    bool ok = allowed.empty();
+    for (auto& a : allowed) ok = ok || a == x;
+    if (!ok) fail(key, "unknown value '" + x + "' (allowed: " + join(allowed) + ")");
+  }
+  YAML::Node out(YAML::NodeType::Sequence);
+  for (auto& x : v) out.push_back(x);
+  out.SetStyle(YAML::EmitterStyle::Flow);
+  used_here_[key] = out;
+  return v;
+}
+
 Config Config::child(const std::string& key) {
   mark(key);
   YAML::Node n = has(key) ? node_[key] : YAML::Node(YAML::NodeType::Map);
@@ -281,7 +306,7 @@ void Config::expect_keys(const std::vector<std::string>& keys) {
   finish();
 }
 
-Config load_config(const std::string& file, MPI_Comm comm) {
+Config load_config(const std::string& file, MPI_Comm comm, std::string* text_out) {
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   std::string text;
@@ -302,6 +327,7 @@ Config load_config(const std::string& file, MPI_Comm comm) {
   MPI_Bcast(&n, 1, MPI_LONG, 0, comm);
   text.resize(n);
   MPI_Bcast(text.data(), (int)n, MPI_CHAR, 0, comm);
+  if (text_out) *text_out = text;
   YAML::Node root;
   try {
     root = YAML::Load(text);

@@ -97,4 +97,21 @@ Real divergence_at(const NeighborList& nl, const Stencils& st, int i, const Real
   return s;
 }
 
+void compute_vorticity(const ParticleStore& ps, const NeighborList& nl, const Stencils& st,
+                       std::vector<Real>& w) {
+  static_assert(kDim == 2, "vorticity as a scalar is 2D");
+  const Real* v = ps.real(ps.vel);
+  w.assign(nl.n_local(), 0.0);
+  for (int i = 0; i < nl.n_local(); ++i) {
+    Real s = 0;
+    for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e) {
+      if (!st.valid[e] || nl.mask[e]) continue;
+      const int j = nl.index[e];
+      s += st.grad[(size_t)e * kDim] * (v[(size_t)j * kDim + 1] - v[(size_t)i * kDim + 1]) -
+           st.grad[(size_t)e * kDim + 1] * (v[(size_t)j * kDim] - v[(size_t)i * kDim]);
+    }
+    w[i] = s;
+  }
+}
+
 }  // namespace cpm

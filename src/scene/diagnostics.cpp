@@ -2,6 +2,8 @@
 // time, energies (per unit width in 2D), volume error, free-surface count and solver figures.
 #include <cstdio>
 
+#include "cpm/core/series_file.hpp"
+
 #include "cpm/scene/parts.hpp"
 #include "cpm/stepper/simulation.hpp"
 
@@ -11,18 +13,12 @@ class Diagnostics : public Part {
  public:
   Diagnostics(Config&, const PartContext& ctx)
       : path_(ctx.run.output_dir + "/diagnostics.csv"), interval_(ctx.run.diagnostics_interval) {}
-  ~Diagnostics() override {
-    if (f_) std::fclose(f_);
-  }
   const char* name() const override { return "diagnostics"; }
   unsigned setup(Simulation& sim) override {
     MPI_Comm_rank(sim.comm(), &rank_);
-    if (rank_ == 0) {
-      f_ = std::fopen(path_.c_str(), "w");
-      if (f_)
-        std::fprintf(f_, "step,time,dt,kinetic_energy,potential_energy,volume_error,n_surface,"
-                         "ksp_iterations,ksp_residual,vmax,wls_fallbacks,wall_crossings\n");
-    }
+    if (rank_ == 0)
+      f_.open(path_, "time,step,dt,kinetic_energy,potential_energy,volume_error,n_surface,"
+                     "ksp_iterations,ksp_residual,vmax,wls_fallbacks,wall_crossings\n", sim.restart_time());
     return kPostStep;
   }
   void post_step(Simulation& sim) override {
@@ -47,17 +43,17 @@ class Diagnostics : public Part {
     MPI_Reduce(e, ge, 2, MPI_DOUBLE, MPI_SUM, 0, sim.comm());
     if (rank_ != 0 || !f_) return;
     const StepStats& s = sim.last_stats();
-    std::fprintf(f_, "%ld,%.9g,%.6g,%.9g,%.9g,%.6g,%ld,%d,%.4g,%.6g,%ld,%ld\n", sim.step_count(),
-                 sim.time(), sim.dt(), ge[0], ge[1], s.volume_error, s.n_surface, s.solve.iterations,
+    std::fprintf(f_.get(), "%.9g,%ld,%.6g,%.9g,%.9g,%.6g,%ld,%d,%.4g,%.6g,%ld,%ld\n", sim.time(),
+                 sim.step_count(), sim.dt(), ge[0], ge[1], s.volume_error, s.n_surface, s.solve.iterations,
                  s.solve.residual, s.vmax, s.n_fallback, s.wall_crossings);
-    std::fflush(f_);
+    f_.flush();
   }
 
  private:
   std::string path_;
   long interval_;
   int rank_ = 0;
-  std::FILE* f_ = nullptr;
+  SeriesFile f_;
 };
 
 std::unique_ptr<Part> make_diagnostics(Config& c, const PartContext& x) { return std::make_unique<Diagnostics>(c, x); }

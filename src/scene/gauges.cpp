@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "cpm/core/error.hpp"
+#include "cpm/core/series_file.hpp"
 #include "cpm/core/log.hpp"
 #include "cpm/scene/parts.hpp"
 #include "cpm/stepper/simulation.hpp"
@@ -40,17 +41,28 @@ class Gauges : public Part {
   unsigned setup(Simulation& sim) override {
     MPI_Comm_rank(sim.comm(), &rank_);
     if (rank_ == 0) {
-      f_ = std::fopen(path_.c_str(), "w");
-      if (f_) {
-        std::fprintf(f_, "# free-surface elevation eta [m] above the still-water level %g m\ntime", swl_);
-        for (auto& n : names_) std::fprintf(f_, ",%s", n.c_str());
-        std::fprintf(f_, "\n");
-      }
+      std::string head = "# free-surface elevation eta [m] above the still-water level " + std::to_string(swl_) + " m\ntime";
+      for (auto& n : names_) head += "," + n;
+      f_.open(path_, head + "\n", sim.restart_time());
     }
     return kPostStep;
   }
-  ~Gauges() override {
-    if (f_) std::fclose(f_);
+  void save_state(Simulation&, PartState& s) const override {
+    s["times"] = times_;
+    std::vector<double> flat;
+    for (auto& row : series_) flat.insert(flat.end(), row.begin(), row.end());
+    s["series"] = flat;
+    s["next"] = {next_};
+  }
+  void restore_state(Simulation&, const PartState& s) override {
+    auto t = s.find("times"), v = s.find("series"), n = s.find("next");
+    if (t == s.end() || v == s.end() || n == s.end()) return;
+    times_ = t->second;
+    series_.clear();
+    const size_t ng = xs_.size();
+    for (size_t k = 0; k < times_.size(); ++k)
+      series_.emplace_back(v->second.begin() + k * ng, v->second.begin() + (k + 1) * ng);
+    next_ = n->second.at(0);
   }
   void post_step(Simulation& sim) override {
     if (sim.step_count() == 0 || sim.time() + 1e-12 < next_) return;
@@ -80,10 +92,10 @@ class Gauges : public Part {
     times_.push_back(sim.time());
     series_.push_back(eta);
     if (rank_ == 0 && f_) {
-      std::fprintf(f_, "%.6f", sim.time());
-      for (double e : eta) std::fprintf(f_, ",%.6e", e);
-      std::fprintf(f_, "\n");
-      std::fflush(f_);
+      std::fprintf(f_.get(), "%.6f", sim.time());
+      for (double e : eta) std::fprintf(f_.get(), ",%.6e", e);
+      std::fprintf(f_.get(), "\n");
+      f_.flush();
     }
   }
   // Largest eta of gauge g within [t0, t1], refined by a parabola through the neighbours.
@@ -152,7 +164,7 @@ class Gauges : public Part {
   int incident_ = -1, transmitted_ = -1, rank_ = 0;
   std::vector<double> times_;
   std::vector<std::vector<double>> series_;
-  std::FILE* f_ = nullptr;
+  SeriesFile f_;
   double kt_ = NAN, kr_ = NAN;
   int index_of(Config& c, const std::string& key, const std::string& n) const {
     for (size_t g = 0; g < names_.size(); ++g)

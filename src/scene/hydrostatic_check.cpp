@@ -18,6 +18,10 @@ class HydrostaticCheck : public Part {
   }
   const char* name() const override { return "hydrostatic_check"; }
   unsigned setup(Simulation&) override { return kPostStep; }
+  void save_state(Simulation&, PartState& s) const override { s["vmax_after"] = {vmax_after_}; }
+  void restore_state(Simulation&, const PartState& s) override {
+    if (s.count("vmax_after")) vmax_after_ = s.at("vmax_after").at(0);
+  }
   void post_step(Simulation& sim) override {
     if (sim.step_count() == 0 || sim.time() < settle_) return;
     vmax_after_ = std::max(vmax_after_, (double)sim.last_stats().vmax);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "cpm/core/series_file.hpp"
 #include "cpm/core/timer.hpp"
 #include "cpm/operators/point_sampler.hpp"
 #include "cpm/scene/parts.hpp"
@@ -28,16 +29,18 @@ class Sections : public Part {
     }
     if (lines_.empty()) cfg.fail("lines", "is required: a list of {name, x, y_min, y_max, points}");
   }
-  ~Sections() override {
-    if (f_) std::fclose(f_);
-  }
   const char* name() const override { return "sections"; }
   unsigned setup(Simulation& sim) override {
     phase_ = register_phase("sections");
     MPI_Comm_rank(sim.comm(), &rank_);
-    if (rank_ == 0 && (f_ = std::fopen(path_.c_str(), "w")))
-      std::fprintf(f_, "# velocity [m/s] along vertical sections (WLS interpolation); NaN = dry\ntime,section,x,y,u,v\n");
+    if (rank_ == 0)
+      f_.open(path_, "# velocity [m/s] along vertical sections (WLS interpolation); NaN = dry\ntime,section,x,y,u,v\n",
+              sim.restart_time());
     return kPostStep;
+  }
+  void save_state(Simulation&, PartState& s) const override { s["next"] = {next_}; }
+  void restore_state(Simulation&, const PartState& s) override {
+    if (s.count("next")) next_ = s.at("next").at(0);
   }
   void post_step(Simulation& sim) override {
     if (sim.step_count() == 0 || sim.time() + 1e-12 < next_) return;
@@ -71,11 +74,11 @@ class Sections : public Part {
       for (int k = 0; k < l.n; ++k, q += 3) {
         double y = l.y0 + (l.y1 - l.y0) * k / (l.n - 1);
         if (glob[q + 2] > 0)
-          std::fprintf(f_, "%.6f,%s,%.6g,%.6g,%.6e,%.6e\n", sim.time(), l.name.c_str(), l.x, y, glob[q], glob[q + 1]);
+          std::fprintf(f_.get(), "%.6f,%s,%.6g,%.6g,%.6e,%.6e\n", sim.time(), l.name.c_str(), l.x, y, glob[q], glob[q + 1]);
         else
-          std::fprintf(f_, "%.6f,%s,%.6g,%.6g,nan,nan\n", sim.time(), l.name.c_str(), l.x, y);
+          std::fprintf(f_.get(), "%.6f,%s,%.6g,%.6g,nan,nan\n", sim.time(), l.name.c_str(), l.x, y);
       }
-    std::fflush(f_);
+    f_.flush();
   }
 
  private:
@@ -88,7 +91,7 @@ class Sections : public Part {
   std::vector<Line> lines_;
   Real interval_ = 0.02, next_ = 0;
   int rank_ = 0;
-  std::FILE* f_ = nullptr;
+  SeriesFile f_;
   PointSampler sampler_;
   PhaseId phase_ = 0;
 };

@@ -20,6 +20,10 @@ class Snapshots : public Part {
   }
   const char* name() const override { return "snapshots"; }
   unsigned setup(Simulation& sim) override { return kPostStep; }
+  void save_state(Simulation&, PartState& s) const override { s["next"] = {(double)next_}; }
+  void restore_state(Simulation&, const PartState& s) override {
+    if (s.count("next")) next_ = (size_t)s.at("next").at(0);
+  }
   void post_step(Simulation& sim) override {
     if (next_ >= times_.size() || sim.time() + 1e-12 < times_[next_]) return;
     const double wanted = times_[next_];
@@ -29,20 +33,13 @@ class Snapshots : public Part {
     const Real* x = ps.real(ps.pos);
     const Real* v = ps.real(ps.vel);
     const Real* p = ps.real(sim.h_pressure);
-    const NeighborList& nl = sim.neighbors();
-    const Stencils& st = sim.stencils();
+    std::vector<Real> vort;
+    compute_vorticity(ps, sim.neighbors(), sim.stencils(), vort);
     std::vector<double> rows;
     for (int i = 0; i < ps.n_local(); ++i) {
       const Real* xi = &x[(size_t)i * kDim];
       if (xi[0] < lo_[0] || xi[0] > hi_[0] || xi[1] < lo_[1] || xi[1] > hi_[1]) continue;
-      double w = 0;
-      for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e) {
-        if (!st.valid[e] || nl.mask[e]) continue;  // vorticity from real neighbours only
-        const int j = nl.index[e];
-        w += st.grad[(size_t)e * kDim] * (v[(size_t)j * kDim + 1] - v[(size_t)i * kDim + 1]) -
-             st.grad[(size_t)e * kDim + 1] * (v[(size_t)j * kDim] - v[(size_t)i * kDim]);
-      }
-      rows.insert(rows.end(), {xi[0], xi[1], v[(size_t)i * kDim], v[(size_t)i * kDim + 1], p[i], w,
+      rows.insert(rows.end(), {xi[0], xi[1], v[(size_t)i * kDim], v[(size_t)i * kDim + 1], p[i], vort[i],
                                (double)sim.surface()[i], (double)ps.integer(ps.kind)[i]});
     }
     int rank, size;

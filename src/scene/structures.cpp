@@ -93,6 +93,10 @@ class Structures : public Part {
       warned_ = true;
     }
   }
+  void save_state(Simulation&, PartState& s) const override { s["entered"] = {(double)entered_}; }
+  void restore_state(Simulation&, const PartState& s) override {
+    if (s.count("entered")) entered_ = (long)s.at("entered").at(0);
+  }
   void finish(Simulation&, Json& out) override {
     out.set("particles_entered", entered_);
     std::vector<std::string> names;

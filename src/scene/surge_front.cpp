@@ -44,6 +44,17 @@ class SurgeFront : public Part {
     g_ = norm(sim.params().gravity);
     return kPostStep;
   }
+  void save_state(Simulation&, PartState& s) const override {
+    std::vector<double> flat;
+    for (auto [T, Z] : series_) flat.insert(flat.end(), {T, Z});
+    s["series"] = flat;
+  }
+  void restore_state(Simulation&, const PartState& s) override {
+    if (!s.count("series")) return;
+    const auto& f = s.at("series");
+    series_.clear();
+    for (size_t k = 0; k + 1 < f.size(); k += 2) series_.push_back({f[k], f[k + 1]});
+  }
   void post_step(Simulation& sim) override {
     if (sim.step_count() == 0) return;
     const ParticleStore& ps = sim.particles();

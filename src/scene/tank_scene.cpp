@@ -33,6 +33,7 @@ StepParams read_params(Config& cfg, Real L0) {
   Config tc = cfg.child("time");
   p.t_end = tc.require_double("end", 1e-9, 1e9);
   p.max_steps = tc.get_int("max_steps", -1, -1);
+  p.retries = (int)tc.get_int("retries", 0, 0, 20);
   if (p.max_steps == 0) tc.fail("max_steps", "must be a positive number of steps, or -1 for no limit");
   const bool has_dt = tc.has("dt"), has_c = tc.has("courant");
   if (has_dt && has_c) tc.fail("dt", "give either time.dt (fixed step) or time.courant (adaptive), not both");
@@ -65,6 +66,7 @@ StepParams read_params(Config& cfg, Real L0) {
       nc.get_string("surface_gradient", "first", {"first", "second"}) == "first";
   p.wall_min_distance = nc.get_double("wall_min_distance", 0.25, 0.0, 0.5) * p.L0;
   p.max_speed = nc.get_double("max_speed", 0.0, 0.0);
+  p.inject_nan_step = nc.get_int("inject_nan_at_step", -1, -1);
   nc.finish();
   if (p.arc_radius * 2 >= p.re)
     nc.fail("arc_radius", "2 x arc_radius must be below influence_radius (both in units of the spacing)");
@@ -78,13 +80,13 @@ StepParams read_params(Config& cfg, Real L0) {
 }  // namespace
 
 std::unique_ptr<Simulation> build_scene(Config& cfg, MPI_Comm comm, const std::string& output_override,
-                                        RunSettings& run, long max_steps_override) {
+                                        RunSettings& run, long max_steps_override, const SceneHooks& hooks) {
   int rank, size;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
   run.input_file = cfg.file();
   cfg.expect_keys({"scene", "domain", "particles", "fluid", "walls", "physics", "time", "cpm", "parallel",
-                   "ppe", "parts", "output"});
+                   "ppe", "parts", "output", "fields", "checkpoint"});
   cfg.get_string("scene", "tank");
   Config pc = cfg.child("particles");
   const Real L0 = pc.require_double("spacing", 1e-6, 10.0);
@@ -171,13 +173,20 @@ std::unique_ptr<Simulation> build_scene(Config& cfg, MPI_Comm comm, const std::s
     pcfg.finish();
   }
   parts.finish();
-  cfg.finish();
   Config none(YAML::Node(YAML::NodeType::Map), cfg.file(), "output");
   sim->add_part(make_diagnostics(none, ctx));
+  // Output and checkpoint parts come last: a stop checkpoint then sees every row of its step.
+  if (hooks.add_parts) hooks.add_parts(*sim, cfg, run);
+  cfg.finish();
 
+  if (rank == 0) std::filesystem::create_directories(run.output_dir);
+  MPI_Barrier(comm);
   // Particles: each rank generates every lattice point and keeps those with id % size == rank;
-  // the first partition then sends them to the owners of their cells.
+  // the first partition then sends them to the owners of their cells. A restart reads them.
   ParticleStore& ps = sim->particles();
+  if (hooks.load_particles) {
+    hooks.load_particles(*sim);
+  } else {
   std::vector<Real> xs;
   std::vector<std::int64_t> ids;
   std::int64_t gid = 0;
@@ -214,8 +223,7 @@ std::unique_ptr<Simulation> build_scene(Config& cfg, MPI_Comm comm, const std::s
     ps.integer(ps.gid)[i] = ids[i];
     ps.integer(ps.kind)[i] = (int)(i < n_fluid_here ? Kind::Fluid : Kind::Fixed);
   }
-  if (rank == 0) std::filesystem::create_directories(run.output_dir);
-  MPI_Barrier(comm);
+  }
   sim->set_output_dir(run.output_dir);
   Real margin = p.re + p.skin;
   sim->initialize(CellGrid(dlo, dhi, margin));

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "cpm/core/log.hpp"
+#include "cpm/core/series_file.hpp"
 #include "cpm/scene/parts.hpp"
 #include "cpm/stepper/simulation.hpp"
 
@@ -20,16 +21,13 @@ class Tracers : public Part {
     }
     if (names_.empty()) cfg.fail("points", "is required: a list of {name, position: [x, y]}");
   }
-  ~Tracers() override {
-    if (f_) std::fclose(f_);
-  }
   const char* name() const override { return "tracers"; }
   unsigned setup(Simulation& sim) override {
     MPI_Comm_rank(sim.comm(), &rank_);
     const ParticleStore& ps = sim.particles();
     const Real* x = ps.real(ps.pos);
     const std::int64_t* kind = ps.integer(ps.kind);
-    for (auto& s : start_) {
+    for (auto& s : sim.restart_time() >= 0 ? std::vector<Vec>{} : start_) {
       // Nearest fluid particle: smallest distance, ties to the smallest id.
       struct { double d; int r; } loc{1e300, rank_}, glob;
       std::int64_t best = -1;
@@ -46,9 +44,18 @@ class Tracers : public Part {
       MPI_Bcast(&id, 1, MPI_LONG, glob.r, sim.comm());
       ids_.push_back(id);
     }
-    if (rank_ == 0 && (f_ = std::fopen(path_.c_str(), "w")))
-      std::fprintf(f_, "# traced particles: position [m], velocity [m/s]\ntime,name,id,x,y,u,v\n");
+    if (rank_ == 0)
+      f_.open(path_, "# traced particles: position [m], velocity [m/s]\ntime,name,id,x,y,u,v\n", sim.restart_time());
     return kPostStep;
+  }
+  void save_state(Simulation&, PartState& s) const override {
+    s["ids"] = std::vector<double>(ids_.begin(), ids_.end());
+    s["next"] = {next_};
+  }
+  void restore_state(Simulation&, const PartState& s) override {
+    if (!s.count("ids")) return;
+    ids_.assign(s.at("ids").begin(), s.at("ids").end());
+    next_ = s.at("next").at(0);
   }
   void post_step(Simulation& sim) override {
     if (sim.time() + 1e-12 < next_) return;
@@ -71,10 +78,10 @@ class Tracers : public Part {
     if (rank_ != 0 || !f_) return;
     for (size_t k = 0; k < n; ++k) {
       if (glob[5 * k + 4] != 1) continue;  // owned exactly once, or not reported
-      std::fprintf(f_, "%.6f,%s,%ld,%.6e,%.6e,%.6e,%.6e\n", sim.time(), names_[k].c_str(), (long)ids_[k],
+      std::fprintf(f_.get(), "%.6f,%s,%ld,%.6e,%.6e,%.6e,%.6e\n", sim.time(), names_[k].c_str(), (long)ids_[k],
                    glob[5 * k], glob[5 * k + 1], glob[5 * k + 2], glob[5 * k + 3]);
     }
-    std::fflush(f_);
+    f_.flush();
   }
   void finish(Simulation&, Json& out) override {
     std::vector<double> ids(ids_.begin(), ids_.end());
@@ -88,7 +95,7 @@ class Tracers : public Part {
   std::vector<Vec> start_;
   std::vector<std::int64_t> ids_;
   int rank_ = 0;
-  std::FILE* f_ = nullptr;
+  SeriesFile f_;
 };
 
 std::unique_ptr<Part> make_tracers(Config& c, const PartContext& x) { return std::make_unique<Tracers>(c, x); }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "cpm/core/error.hpp"
@@ -14,14 +15,49 @@
 
 namespace cpm {
 
+// A failed step (NaN, solver divergence, a particle too fast or out of the box) is retried up
+// to params.retries times from the state at its start with half the step each time; after that
+// the failure stands (collective: every rank fails or retries together).
 void Simulation::step() {
+  if (p_.retries <= 0) {
+    step_once();
+    return;
+  }
+  ParticleStore backup = ps_;
+  backup.resize_ghost(0);
+  const double t_start = t_;
+  const long step_start = step_;
+  for (int attempt = 0;; ++attempt) {
+    try {
+      step_once();
+      dt_limit_ = 0;
+      return;
+    } catch (const RunFailure& e) {
+      if (attempt >= p_.retries) throw;
+      const Real failed_dt = dt_;
+      ps_ = backup;
+      t_ = t_start;
+      step_ = step_start;
+      dt_limit_ = 0.5 * failed_dt;
+      force_partition_ = true;  // the particle order of the backup needs a fresh rebuild
+      ++dt_reductions_;
+      log_info("cpm: step %ld failed (%s); retrying with dt = %.3e s", step_ + 1, e.what(), dt_limit_);
+    }
+  }
+}
+
+void Simulation::step_once() {
   const double t0 = wall_time();
   stats_ = StepStats{};
   walls_.set_time(t_);
   for (auto* part : hook_pre_) part->pre_step(*this);
   walls_.set_time(t_);
+  walls_.begin_step();
   choose_dt();
-  if (need_rebuild()) {
+  if (force_partition_) {
+    force_partition_ = false;
+    rebuild(false, true);
+  } else if (need_rebuild()) {
     rebuild(false);
   } else {
     ScopedPhase ph(ph_halo_);
@@ -78,6 +114,11 @@ void Simulation::step() {
     stats_.wall_crossings = glob[0];
     stats_.wall_pushes = glob[1];
     crossings_total_ += glob[0];
+  }
+  if (step_ + 1 == p_.inject_nan_step && ps_.n_local() > 0 && ps_.integer(ps_.gid)[0] >= 0) {
+    int rank;
+    MPI_Comm_rank(comm_, &rank);
+    if (rank == 0) ps_.real(ps_.vel)[0] = std::numeric_limits<Real>::quiet_NaN();
   }
   check_health();
   t_ += dt_;
@@ -296,6 +337,13 @@ void Simulation::check_health() {
   if (any_rank(!bad.empty(), comm_)) fail("particles left the domain box", bad);
 }
 
+Real Simulation::lap_diag(int i) const {
+  if (i >= nl_.n_local() || st_.lap.size() != (size_t)nl_.n_entries()) return 0;
+  Real s = 0;
+  for (int e = nl_.offset[i]; e < nl_.offset[i + 1]; ++e) s += st_.valid[e] ? st_.lap[e] : 0.0;
+  return s * p_.L0 * p_.L0;
+}
+
 void Simulation::fail(const std::string& what, const std::vector<int>& bad_local) {
   // Collective: every rank arrives here together (decided by a reduction).
   int rank;
@@ -309,9 +357,9 @@ void Simulation::fail(const std::string& what, const std::vector<int>& bad_local
   name << out_dir_ << "/failure_state.rank" << rank << ".csv";
   std::ofstream out(name.str());
   if (out) {
-    out << "# cpm failure dump: " << what << " at step " << step_ << ", t = " << t_
-        << " (state at the start of the failing step)\n";
-    out << "global_id,x,y,u,v,p,bad\n";
+    out << "# cpm failure dump: " << what << " in step " << step_ + 1 << " (from t = " << t_
+        << " s); x, u: state at the start of that step, p: its pressure\n";
+    out << "global_id,x,y,u,v,p,pnd_ratio,free_surface,lap_diag,bad\n";
     const Real* x = have_old ? pos_old_.data() : ps_.real(ps_.pos);
     const Real* v = have_old ? vel_old_.data() : ps_.real(ps_.vel);
     const Real* p = ps_.real(h_pressure);
@@ -321,10 +369,11 @@ void Simulation::fail(const std::string& what, const std::vector<int>& bad_local
     for (int i = 0; i < n; ++i)
       out << gid[i] << "," << x[(size_t)i * kDim] << "," << x[(size_t)i * kDim + 1] << ","
           << v[(size_t)i * kDim] << "," << v[(size_t)i * kDim + 1] << "," << p[i] << ","
-          << (int)isbad[i] << "\n";
+          << (i < (int)pnd_.size() ? pnd_[i] / n0_ : 0.0) << "," << (i < (int)surface_.size() ? (int)surface_[i] : 0)
+          << "," << lap_diag(i) << "," << (int)isbad[i] << "\n";
   }
   std::ostringstream msg;
-  msg << what << " at step " << step_ << ", t = " << t_ << " s";
+  msg << what << " in step " << step_ + 1 << " (from t = " << t_ << " s)";
   if (nbad_g > 0) {
     msg << "; " << nbad_g << " particle(s) affected";
     if (!bad_local.empty()) {

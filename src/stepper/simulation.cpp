@@ -49,6 +49,16 @@ std::vector<std::pair<std::string, std::string>> Simulation::ppe_options() const
   return ppe_ ? ppe_->options() : ppe_yaml_;
 }
 
+void Simulation::set_restart(const RestartInfo& r) {
+  restarting_ = true;
+  restart_ = r;
+  t_ = r.time;
+  dt_ = r.dt;
+  step_ = r.step;
+  ksp_total_ = r.ksp_total;
+  stats_.vmax = r.vmax;
+}
+
 void Simulation::initialize(const CellGrid& grid) {
   grid_ = grid;
   walls_.set_time(t_);
@@ -59,6 +69,10 @@ void Simulation::initialize(const CellGrid& grid) {
     if (hooks & Part::kPostPosition) hook_post_pos_.push_back(part.get());
     if (hooks & Part::kPostStep) hook_post_.push_back(part.get());
     if (hooks & Part::kTimeStep) hook_dt_.push_back(part.get());
+    if (restarting_) {
+      auto it = restart_.parts.find(part->name());
+      part->restore_state(*this, it != restart_.parts.end() ? it->second : PartState{});
+    }
   }
   walls_.set_time(t_);
   ppe_ = std::make_unique<LinearSystem>(comm_, "ppe_", ppe_yaml_);
@@ -74,8 +88,11 @@ void Simulation::initialize(const CellGrid& grid) {
   if (any_rank(outside > 0, comm_))
     throw InputError("the initial particles do not all lie inside the domain box");
   dec_.partition(grid_, counts, comm_);
+  const Real vmax = stats_.vmax;
   rebuild(true);
-  for (auto* part : hook_post_) part->post_step(*this);
+  stats_.vmax = vmax;  // a restart keeps the last step's figures (particle shifting reads vmax)
+  if (!restarting_)
+    for (auto* part : hook_post_) part->post_step(*this);
 }
 
 void Simulation::assign_rows() {
@@ -93,7 +110,7 @@ void Simulation::assign_rows() {
   n_rows_local_ = (int)n;
 }
 
-void Simulation::rebuild(bool first) {
+void Simulation::rebuild(bool first, bool partition) {
   ++n_rebuilds_;
   int size;
   MPI_Comm_size(comm_, &size);
@@ -111,7 +128,7 @@ void Simulation::rebuild(bool first) {
       long nl = ps_.n_local(), nmax = 0, nsum = 0;
       MPI_Allreduce(&nl, &nmax, 1, MPI_LONG, MPI_MAX, comm_);
       MPI_Allreduce(&nl, &nsum, 1, MPI_LONG, MPI_SUM, comm_);
-      if (nsum > 0 && (double)nmax * size / nsum > p_.repartition_imbalance) {
+      if (partition || (nsum > 0 && (double)nmax * size / nsum > p_.repartition_imbalance)) {
         std::vector<int> counts(grid_.n_cells(), 0);
         const Real* x = ps_.real(ps_.pos);
         for (int i = 0; i < ps_.n_local(); ++i) ++counts[grid_.cell_of(&x[(size_t)i * kDim])];
@@ -220,6 +237,7 @@ void Simulation::choose_dt() {
     dt = vmax > 0 ? std::min(p_.dt_max, p_.courant * p_.L0 / vmax) : p_.dt_max;
   }
   for (auto* part : hook_dt_) dt = std::min(dt, part->max_dt(*this));
+  if (dt_limit_ > 0) dt = std::min(dt, dt_limit_);
   if (p_.t_end > t_ && t_ + dt > p_.t_end - 1e-12 * p_.t_end) dt = p_.t_end - t_;
   dt_ = dt;
 }

@@ -31,10 +31,13 @@ def env():
     return e
 
 
-def run(a, yaml_path, ranks, out, extra=(), expect_code=0):
+def run(a, yaml_path, ranks, out, extra=(), expect_code=0, timeout=900):
     """Runs cpm; returns (returncode, stdout, stderr). Fails the test on an unexpected code."""
     cmd = [a.mpiexec, "--oversubscribe", "-n", str(ranks), a.cpm, yaml_path, "--output", out] + list(extra)
-    r = subprocess.run(cmd, capture_output=True, text=True, env=env(), timeout=1500)
+    try:
+        r = subprocess.run(cmd, capture_output=True, text=True, env=env(), timeout=timeout)
+    except subprocess.TimeoutExpired:
+        fail(f"{' '.join(cmd)} did not finish within {timeout} s (a hang?)")
     if expect_code is not None and r.returncode != expect_code:
         print(r.stdout[-4000:])
         print(r.stderr[-4000:])

@@ -31,6 +31,9 @@ class Walls {
   void set_motion(int wall, std::shared_ptr<const WallMotion> m);
   // Moves the planes to time t (no-op for static walls).
   void set_time(double t);
+  // Records the wall velocities at the start of a step (t^k): the mirror v* is reflected about
+  // them (see image_vstar).
+  void begin_step() { vel_start_ = vel_; }
   int size() const { return (int)specs_.size(); }
   const Spec& spec(int w) const { return specs_[w]; }
   const MirrorPlanes& planes() const { return planes_; }
@@ -44,7 +47,9 @@ class Walls {
   void image_velocity(ImageMask mask, const Real* u, Real* out) const;
   // Velocity reflected across the planes of mask as a free-slip wall would, then plus dt*g:
   // the mirror value for v* (numerics reference, Section 11: reflecting v* itself puts a false
-  // divergence into the bed row).
+  // divergence into the bed row). v^k is reflected about the wall velocity at t^k, the time level
+  // of v^k: fluid moving rigidly with an accelerating paddle then has div v* = 0, and the
+  // paddle's acceleration enters once, through the Neumann condition dp/dn = rho (g - a_w).n.
   void image_vstar(ImageMask mask, const Real* u_old, const Vec& g, Real dt, Real* out) const;
   // Pressure offset of the image: p_image = p_source + offset, from dp/dn = rho (g - a_w).n
   // applied across each plane in turn (p_k' = p_k - 2 d rho (g - a_w).n).
@@ -58,7 +63,7 @@ class Walls {
  private:
   std::vector<Spec> specs_;
   std::vector<std::shared_ptr<const WallMotion>> motion_;
-  std::vector<Real> disp_, vel_, acc_;
+  std::vector<Real> disp_, vel_, acc_, vel_start_;
   MirrorPlanes planes_;
 };
 

@@ -35,6 +35,8 @@ class Config {
   std::string require_string(const std::string& key, const std::vector<std::string>& allowed = {});
   Vec get_vec(const std::string& key, const Vec& def);
   Vec require_vec(const std::string& key);
+  std::vector<std::string> get_string_list(const std::string& key, const std::vector<std::string>& def,
+                                           const std::vector<std::string>& allowed = {});
   std::vector<double> get_double_list(const std::string& key, const std::vector<double>& def);
 
   // A child mapping. The returned Config shares this one's record of used values.
@@ -74,6 +76,6 @@ class Config {
 
 // Collective: rank 0 reads FILE and broadcasts the text; every rank parses it. A missing or
 // unparsable file throws InputError on every rank.
-Config load_config(const std::string& file, MPI_Comm comm);
+Config load_config(const std::string& file, MPI_Comm comm, std::string* text = nullptr);
 
 }  // namespace cpm

@@ -23,4 +23,9 @@ void detect_free_surface(const NeighborList& nl, const Stencils& st, Real s,
 Real divergence_at(const NeighborList& nl, const Stencils& st, int i, const Real* u_entry,
                    const Real* u_i);
 
+// Vorticity dv/dx - du/dy (2D) of the owned particles by the WLS gradient stencils, from real
+// neighbours only (ghost velocities must be current). Not collective.
+void compute_vorticity(const ParticleStore& ps, const NeighborList& nl, const Stencils& st,
+                       std::vector<Real>& w);
+
 }  // namespace cpm

@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -15,10 +16,18 @@ struct RunSettings {
   std::string input_file;
 };
 
+// What the layers above the scene add: parts of their own (outputs, checkpoints; built after the
+// scene's parts, before the particles) and a particle source replacing the lattice (restart).
+struct SceneHooks {
+  std::function<void(Simulation&, Config&, const RunSettings&)> add_parts;
+  std::function<void(Simulation&)> load_particles;
+};
+
 // Collective. Reads the whole scene (domain, particles, fluid blocks, walls, physics, time,
 // numerics, parts, output), validates it strictly, creates the particles and the parts the scene
 // lists, and initialises the simulation. output_override (from --output) wins over output.dir.
 std::unique_ptr<Simulation> build_scene(Config& cfg, MPI_Comm comm, const std::string& output_override,
-                                        RunSettings& run, long max_steps_override = -1);
+                                        RunSettings& run, long max_steps_override = -1,
+                                        const SceneHooks& hooks = {});
 
 }  // namespace cpm

@@ -1,5 +1,7 @@
 #pragma once
 #include <limits>
+#include <map>
+#include <string>
 #include <vector>
 
 #include "cpm/core/json.hpp"
@@ -9,6 +11,9 @@ namespace cpm {
 
 class Simulation;
 struct StepParams;
+
+// A part's own state for checkpoints (series, counters), replicated on every rank.
+using PartState = std::map<std::string, std::vector<double>>;
 
 // A part of a scene (viscosity, shifting, a diagnostic, a wavemaker...). It is built only when
 // the scene's YAML lists it. In setup it registers the fields, phases and walls it needs and
@@ -38,6 +43,9 @@ class Part {
   virtual void post_step(Simulation&) {}
   // Collective. Largest stable step this part allows.
   virtual Real max_dt(Simulation&) { return std::numeric_limits<Real>::infinity(); }
+  // Checkpoint and restart of the part's own state (restore is called after setup).
+  virtual void save_state(Simulation&, PartState&) const {}
+  virtual void restore_state(Simulation&, const PartState&) {}
   // Collective. Figures for summary.json under the part's name.
   virtual void finish(Simulation&, Json&) {}
 };

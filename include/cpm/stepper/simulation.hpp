@@ -1,6 +1,7 @@
 #pragma once
 #include <mpi.h>
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -34,6 +35,8 @@ struct StepParams {
   long max_steps = -1;
   Real repartition_imbalance = 1.25;
   Real max_speed = 0;  // [m/s]; a faster particle stops the run (0: no limit)
+  int retries = 0;     // a failed step is retried this often with half the step
+  long inject_nan_step = -1;  // test aid: a NaN velocity is put on one particle at this step
 };
 
 struct StepStats {
@@ -44,6 +47,13 @@ struct StepStats {
   Real vmax = 0;
   Real volume_error = 0;
   bool rebuilt = false;
+};
+
+// What a checkpoint restores besides the particles.
+struct RestartInfo {
+  double time = 0, dt = 0, vmax = 0;
+  long step = 0, ksp_total = 0;
+  std::map<std::string, PartState> parts;
 };
 
 // Owns the particles, the decomposition, the neighbour lists, the walls, the PPE and the parts,
@@ -88,6 +98,7 @@ class Simulation {
   double seconds_stepping() const { return seconds_stepping_; }
   long total_wall_crossings() const { return crossings_total_; }
   long total_fallbacks() const { return fallback_total_; }
+  long dt_reductions() const { return dt_reductions_; }
 
   // Handles of the fields the projection uses.
   ParticleStore::Handle h_vstar, h_pressure, h_surface, h_row;
@@ -95,6 +106,12 @@ class Simulation {
   // The PPE options in force (for summary.json).
   std::vector<std::pair<std::string, std::string>> ppe_options() const;
   void set_ppe_options(const std::vector<std::pair<std::string, std::string>>& o) { ppe_yaml_ = o; }
+  // Restart: state to continue from (set before initialize); restart_time() is -1 for a fresh run.
+  void set_restart(const RestartInfo& r);
+  double restart_time() const { return restarting_ ? restart_.time : -1.0; }
+  // The next step re-partitions and rebuilds, exactly as a restart from this state would (so a
+  // run that wrote a checkpoint continues bit for bit like a run restarted from it).
+  void request_repartition() { force_partition_ = true; }
   // Path prefix for failure dumps.
   void set_output_dir(const std::string& d) { out_dir_ = d; }
 
@@ -113,6 +130,8 @@ class Simulation {
   std::vector<std::unique_ptr<Part>> parts_;
   std::vector<Part*> hook_pre_, hook_force_, hook_post_pos_, hook_post_, hook_dt_;
   std::string out_dir_ = ".";
+  bool restarting_ = false, force_partition_ = false;
+  RestartInfo restart_;
 
   double t_ = 0, dt_ = 0;
   long step_ = 0;
@@ -120,6 +139,9 @@ class Simulation {
   StepStats stats_;
   long ksp_total_ = 0, n_rebuilds_ = 0, crossings_total_ = 0, fallback_total_ = 0;
   double seconds_stepping_ = 0;
+  long dt_reductions_ = 0;
+  Real dt_limit_ = 0;  // > 0: cap on the next step (a retry after a failure)
+  void step_once();
 
   std::vector<Real> pos_build_, pos_old_, vel_old_, pnd_, normal_, acc_;
   std::vector<Real> wall_disp_build_;
@@ -132,7 +154,7 @@ class Simulation {
   int ph_migrate_, ph_halo_, ph_neigh_, ph_fs_, ph_wls_, ph_asm_, ph_solve_, ph_correct_,
       ph_predict_;
 
-  void rebuild(bool first);
+  void rebuild(bool first, bool partition = false);
   bool need_rebuild();
   void assign_rows();
   void build_ppe_pattern();
@@ -140,6 +162,8 @@ class Simulation {
   void evaluate_at_current_positions();
   void solve_pressure();
   void fixed_row(int i, int kk);
+  // Sum of the Laplacian coefficients of particle i times L0^2 (minus the PPE diagonal).
+  Real lap_diag(int i) const;
   void correct_and_move();
   void check_health();
   [[noreturn]] void fail(const std::string& what, const std::vector<int>& bad_local);

@@ -1,0 +1,32 @@
+# Ren, Luo & Lin (2019), Table 2, case 2: breakwater width a = 0.02 m, height b = 0.10 m, on the coarse twin of
+# input/solitary.yaml (L0 = 0.005 m); run all six with scripts/breakwater_study.py.
+# Coordinates as in the paper: x = 0 at the breakwater's seaward face, paddle home at x = -2.5 m,
+# end wall at x = 4.0 m (flume length 6.5 m); y = 0 on the bed.
+scene: Ren et al. 2019 Table 2 case 2 (a = 0.02 m, b = 0.10 m), coarse
+domain: {lo: [-2.55, -0.05], hi: [4.05, 0.45]}
+particles: {spacing: 0.005}
+fluid:
+  - {lo: [-2.5, 0.0], hi: [4.0, 0.14]}
+walls:
+  - {name: bed, point: [0.0, 0.0], normal: [0.0, 1.0]}
+  - {name: paddle, point: [-2.5, 0.0], normal: [1.0, 0.0]}
+  - {name: end, point: [4.0, 0.0], normal: [-1.0, 0.0]}
+physics: {density: 1000.0, gravity: [0.0, -9.81]}
+time: {end: 5.0, courant: 0.25, dt_max: 1.0e-3}
+cpm: {max_speed: 5.0}
+parts:
+  wavemaker: {wall: paddle, depth: 0.14, height: 0.07, start_time: 0.0}
+  structures:
+    blocks:
+      - {name: breakwater, x: 0.0, width: 0.02, height: 0.10}
+  viscosity: {nu: 1.0e-6}
+  shifting: {beta: 0.02}
+  gauges:
+    still_water_level: 0.14
+    interval: 0.005
+    points:
+      - {name: E1, x: -0.657}
+      - {name: E2, x: 0.010}
+      - {name: E3, x: 0.357}
+    transmission: {incident: E1, transmitted: E3, reflection_window: [0.4, 2.0]}
+output: {log_interval: 250, diagnostics_interval: 20}

@@ -1,0 +1,76 @@
+#!/usr/bin/python3
+"""The six-breakwater study of Ren et al. (2019), Table 2: runs input/table2/case1..6.yaml (or a
+finer copy of each with --spacing), collects K_T and K_R, writes study.csv and draws them
+against breakwater height for both widths (the paper's Figure 9).
+
+  scripts/breakwater_study.py [--ranks 2] [--spacing 0.0025] [--out output/table2] [--plot-only]
+"""
+import argparse
+import csv
+import json
+import os
+import subprocess
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+CASES = [(1, 0.02, 0.08), (2, 0.02, 0.10), (3, 0.02, 0.12), (4, 0.10, 0.08), (5, 0.10, 0.10), (6, 0.10, 0.12)]
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--ranks", type=int, default=2)
+    ap.add_argument("--spacing", type=float, default=None, help="particle spacing [m] (default: the inputs' 0.005)")
+    ap.add_argument("--out", default=os.path.join(ROOT, "output", "table2"))
+    ap.add_argument("--cpm", default=os.path.join(ROOT, "build", "cpm"))
+    ap.add_argument("--plot-only", action="store_true")
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    env = dict(os.environ)
+    if os.getuid() == 0:
+        env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    rows = []
+    for n, width, height in CASES:
+        src = os.path.join(ROOT, "input", "table2", f"case{n}.yaml")
+        run_dir = os.path.join(a.out, f"case{n}")
+        if not a.plot_only:
+            path = src
+            if a.spacing:
+                path = os.path.join(a.out, f"case{n}.yaml")
+                text = open(src).read().replace("spacing: 0.005}", f"spacing: {a.spacing}}}")
+                open(path, "w").write(text)
+            print(f"case {n}: a = {width} m, b = {height} m", flush=True)
+            subprocess.run(["mpirun", "-n", str(a.ranks), a.cpm, path, "--output", run_dir], check=True, env=env,
+                           stdout=subprocess.DEVNULL)
+        g = json.load(open(os.path.join(run_dir, "summary.json")))["results"]["gauges"]
+        rows.append({"case": n, "width": width, "height": height, "K_T": g["K_T"], "K_R": g["K_R"],
+                     "H_incident": g["H_incident"]})
+    with open(os.path.join(a.out, "study.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    fig, axes = plt.subplots(1, 2, figsize=(9, 3.5))
+    for width, marker in ((0.02, "o"), (0.10, "s")):
+        sel = [r for r in rows if r["width"] == width]
+        hs = [r["height"] for r in sel]
+        axes[0].plot(hs, [100 * r["K_T"] for r in sel], marker=marker, label=f"a = {width} m")
+        axes[1].plot(hs, [100 * r["K_R"] for r in sel], marker=marker, label=f"a = {width} m")
+    axes[0].set_ylabel("K_T [%]")
+    axes[1].set_ylabel("K_R [%]")
+    for ax in axes:
+        ax.set_xlabel("breakwater height b [m]")
+        ax.grid(alpha=0.3)
+        ax.legend()
+    fig.suptitle("Solitary wave H/h = 0.5 over six breakwaters (Ren et al. 2019, Table 2)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(a.out, "study.png"), dpi=130)
+    for r in rows:
+        print(f"case {r['case']}: a = {r['width']} m, b = {r['height']} m: K_T = {100*r['K_T']:.1f} %, K_R = {100*r['K_R']:.1f} %")
+    print("wrote", os.path.join(a.out, "study.csv"), "and study.png")
+
+
+if __name__ == "__main__":
+    main()

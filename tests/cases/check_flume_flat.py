@@ -1,0 +1,32 @@
+"""Solitary wave from the Goring paddle in a flat flume (h = 0.14 m, H = 0.07 m, L0 = 0.005 m):
+crest height within 6 % of H at every gauge, the height lost between 20 h and 40 h below 3 %
+(the solver's own dissipation; long variant), celerity between gauges within 2 % of
+sqrt(g (h + H_measured))."""
+import math
+import os
+import sys
+import cpmtest as t
+
+a = t.args(["--variant"])
+name = "flume_flat_long.yaml" if a.variant == "long" else "flume_flat.yaml"
+out = os.path.join(a.work, "run")
+t.run(a, t.case(name), 2, out)
+s = t.summary(out)
+cr = s["results"]["gauges"]["crests"]
+H, h, g = 0.07, 0.14, 9.81
+names = sorted(cr, key=lambda n: cr[n]["x"])
+for n in names:
+    c = cr[n]
+    t.check(abs(c["crest_height"] - H) / H < 0.06,
+            f"{n} (x = {c['x']} m): crest {c['crest_height']:.5f} m = {c['crest_height']/H:.3f} H at t = {c['crest_time']:.3f} s (within 6 % of H)")
+for n0, n1 in zip(names, names[1:]):
+    c0, c1 = cr[n0], cr[n1]
+    cel = (c1["x"] - c0["x"]) / (c1["crest_time"] - c0["crest_time"])
+    Hm = 0.5 * (c0["crest_height"] + c1["crest_height"])
+    ref = math.sqrt(g * (h + Hm))
+    t.check(abs(cel - ref) / ref < 0.02, f"celerity {n0}->{n1}: {cel:.4f} m/s vs sqrt(g(h+H)) = {ref:.4f} m/s ({100*(cel-ref)/ref:+.2f} %)")
+if "G40h" in cr:
+    loss = (cr["G20h"]["crest_height"] - cr["G40h"]["crest_height"]) / cr["G20h"]["crest_height"]
+    t.check(loss < 0.03, f"crest height lost 20 h -> 40 h: {100*loss:.2f} % (< 3 %)")
+t.check(s["wall_crossings"] == 0, f"wall crossings: {s['wall_crossings']}")
+t.done()
