@@ -37,7 +37,7 @@ parts:
       - {name: V3, x: 0.14, y_min: 0.0025, y_max: 0.22, points: 45}
   tracers:
     interval: 0.01
-    points:   # the paper's eight, by initial position (seaward, toe, lee side; see docs/flume.md)
+    points:   # the paper's eight, by initial position (seaward, toe, lee side; see docs/input.md, tracers)
       - {name: P1, position: [-0.06, 0.05]}
       - {name: P2, position: [-0.02, 0.05]}
       - {name: P3, position: [-0.06, 0.006]}

@@ -6,8 +6,11 @@
 #   CASE=hydrostatic CPM_ARGS="-log_view" sbatch --export=ALL jobscripts/slurm_cpm.sh
 # Results: $SLURM_SUBMIT_DIR/out_$SLURM_JOB_ID/ (summary.json, diagnostics.csv, ...).
 #
-# Adjust the resources to your site (partition, account, wall time). cpm writes no checkpoints
-# yet: make --time long enough for the whole run (use the ETA of a short trial run).
+# Adjust the resources to your site (partition, account, wall time). Make --time long enough for
+# the whole run (use the ETA of a short trial run), or split a long run into a chain of jobs with
+# checkpoints and --restart (docs/running.md, "Long runs on clusters"). At the time limit Slurm
+# sends SIGTERM: cpm then writes a checkpoint at the end of its current step and exits with 5,
+# if it can do so before the SIGKILL that follows.
 #SBATCH --job-name=cpm
 #SBATCH --ntasks=4
 #SBATCH --cpus-per-task=1
@@ -48,6 +51,8 @@ case $rc in
   0) echo "cpm: completed; results in $out" ;;
   2) echo "cpm: input error (exit 2): see the 'cpm: error:' line above" >&2 ;;
   3) echo "cpm: run failed (exit 3): see $out/summary.json and $out/failure_state.rank*.csv" >&2 ;;
+  5) newest=$(ls "$out"/checkpoints/checkpoint_*.h5 2>/dev/null | tail -n 1)
+     echo "cpm: stopped with a checkpoint (exit 5); continue with: CPM_ARGS=\"--restart $newest\"" >&2 ;;
   *) echo "cpm: internal error or killed (exit $rc)" >&2 ;;
 esac
 exit $rc

@@ -1,5 +1,6 @@
 // cpm: Consistent Particle Method solver for free-surface flows.
-//   cpm FILE.yaml [--output DIR] [PETSc options, e.g. -ppe_ksp_type bcgs -log_view]
+//   cpm FILE.yaml [--output DIR] [--max-steps N] [--restart CHECKPOINT] [--wall-limit S]
+//       [PETSc options, e.g. -ppe_ksp_type bcgs -log_view]
 #include <petscsys.h>
 
 #include <cstdlib>

@@ -34,7 +34,7 @@ class Checkpointer : public Part {
       keep_ = (int)cfg->get_int("keep", 3, 1, 1000);
       double w = cfg->get_double("wall_limit", 0.0, 0.0, 1e9);
       if (wall_limit_ <= 0) wall_limit_ = w;
-      margin_ = cfg->get_double("wall_margin", 60.0, 0.0, 1e6);
+      margin_ = cfg->get_double("wall_margin", -1.0, -1.0, 1e6);
     }
     start_ = wall_time();
   }
@@ -63,7 +63,10 @@ class Checkpointer : public Part {
     int flags[2] = {g_stop_signal != 0, 0};
     if (wall_limit_ > 0 && sim.step_count() > 0) {
       const double per_step = elapsed / std::max<long>(1, steps_here_ + 1);
-      flags[1] = elapsed + 2 * per_step + last_write_ + margin_ > wall_limit_;
+      // Default margin: 10 % of the limit, at most 60 s (time to write the stop checkpoint and
+      // leave before the scheduler's own signal).
+      const double margin = margin_ >= 0 ? margin_ : std::min(60.0, 0.1 * wall_limit_);
+      flags[1] = elapsed + 2 * per_step + last_write_ + margin > wall_limit_;
     }
     ++steps_here_;
     int g[2];
@@ -84,7 +87,7 @@ class Checkpointer : public Part {
 
  private:
   std::string dir_, text_, last_path_;
-  double interval_ = 0, next_ = 0, wall_limit_ = 0, margin_ = 60, start_ = 0, last_write_ = 0;
+  double interval_ = 0, next_ = 0, wall_limit_ = 0, margin_ = -1, start_ = 0, last_write_ = 0;
   int keep_ = 3, rank_ = 0;
   long steps_here_ = 0, written_count_ = 0;
   std::deque<std::string> written_;

@@ -50,7 +50,8 @@ class FieldOutput : public Part {
     if (sim.time() + 1e-12 >= next_) write(sim);
   }
   void finish(Simulation& sim, Json& out) override {
-    if (times_.empty() || times_.back() < sim.time() - 1e-12) write(sim);  // the final state
+    // The final state (not after a failure: that state is the broken one; the dump has the last good).
+    if (!sim.failed() && (times_.empty() || times_.back() < sim.time() - 1e-12)) write(sim);
     out.set("outputs", (long)times_.size());
     out.set("xdmf", dir_ + "/fields.xdmf");
   }

@@ -9,6 +9,25 @@ namespace {
 void check(herr_t e, const std::string& what) {
   if (e < 0) throw std::runtime_error("HDF5 error: " + what);
 }
+
+// Collective transfer of rows [first, first + n) between a dataset and a contiguous buffer.
+void transfer_rows(hid_t dset, hid_t fspace, int rank_ds, hid_t type, long first, long n, int ncomp,
+                   void* buf, bool write, const std::string& name) {
+  hsize_t start[2] = {(hsize_t)first, 0}, count[2] = {(hsize_t)n, (hsize_t)ncomp};
+  hid_t mspace = H5Screate_simple(rank_ds, count, nullptr);
+  if (n > 0) {
+    H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, nullptr, count, nullptr);
+  } else {
+    H5Sselect_none(fspace);
+    H5Sselect_none(mspace);
+  }
+  hid_t dxpl = H5Pcreate(H5P_DATASET_XFER);
+  H5Pset_dxpl_mpio(dxpl, H5FD_MPIO_COLLECTIVE);
+  herr_t e = write ? H5Dwrite(dset, type, mspace, fspace, dxpl, buf) : H5Dread(dset, type, mspace, fspace, dxpl, buf);
+  check(e, (write ? "writing " : "reading ") + name);
+  H5Pclose(dxpl);
+  H5Sclose(mspace);
+}
 }  // namespace
 
 H5File::H5File(const std::string& path, Mode mode, MPI_Comm comm)
@@ -56,19 +75,7 @@ void H5File::write_any(const std::string& name, hid_t type, const void* data, lo
   hid_t fspace = H5Screate_simple(rank_ds, dims, nullptr);
   hid_t dset = H5Dcreate2(file_, name.c_str(), type, fspace, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (dset < 0) throw std::runtime_error("HDF5: cannot create dataset " + name);
-  hsize_t start[2] = {(hsize_t)off, 0}, count[2] = {(hsize_t)n_local, (hsize_t)ncomp};
-  hid_t mspace = H5Screate_simple(rank_ds, count, nullptr);
-  if (n_local > 0) {
-    H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, nullptr, count, nullptr);
-  } else {
-    H5Sselect_none(fspace);
-    H5Sselect_none(mspace);
-  }
-  hid_t dxpl = H5Pcreate(H5P_DATASET_XFER);
-  H5Pset_dxpl_mpio(dxpl, H5FD_MPIO_COLLECTIVE);
-  check(H5Dwrite(dset, type, mspace, fspace, dxpl, data), "writing " + name);
-  H5Pclose(dxpl);
-  H5Sclose(mspace);
+  transfer_rows(dset, fspace, rank_ds, type, off, n_local, ncomp, const_cast<void*>(data), true, name);
   H5Sclose(fspace);
   H5Dclose(dset);
 }
@@ -131,20 +138,7 @@ void read_rows(hid_t file, const std::string& name, hid_t type, long first, long
   hid_t d = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
   if (d < 0) throw std::runtime_error("HDF5: no dataset " + name);
   hid_t fs = H5Dget_space(d);
-  const int nd = H5Sget_simple_extent_ndims(fs);
-  hsize_t start[2] = {(hsize_t)first, 0}, count[2] = {(hsize_t)n, (hsize_t)ncomp};
-  hid_t ms = H5Screate_simple(nd, count, nullptr);
-  if (n > 0) {
-    H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, nullptr, count, nullptr);
-  } else {
-    H5Sselect_none(fs);
-    H5Sselect_none(ms);
-  }
-  hid_t dxpl = H5Pcreate(H5P_DATASET_XFER);
-  H5Pset_dxpl_mpio(dxpl, H5FD_MPIO_COLLECTIVE);
-  check(H5Dread(d, type, ms, fs, dxpl, out), "reading " + name);
-  H5Pclose(dxpl);
-  H5Sclose(ms);
+  transfer_rows(d, fs, H5Sget_simple_extent_ndims(fs), type, first, n, ncomp, out, false, name);
   H5Sclose(fs);
   H5Dclose(d);
 }

@@ -27,7 +27,8 @@ void write_summary(Simulation& sim, const RunSettings& run, double wall_seconds,
   int rank, size;
   MPI_Comm_rank(sim.comm(), &rank);
   MPI_Comm_size(sim.comm(), &size);
-  const long n = sim.n_global(), steps = sim.step_count();
+  // Rates over the steps of this invocation (a restarted run continues the step count).
+  const long n = sim.n_global(), steps = sim.steps_this_run();
   const double step_s = sim.seconds_stepping();
   const double per_step = steps > 0 ? step_s / steps : 0;
   const double us_pps = (steps > 0 && n > 0) ? 1e6 * step_s / ((double)steps * n) : 0;
@@ -44,14 +45,15 @@ void write_summary(Simulation& sim, const RunSettings& run, double wall_seconds,
   js.set("input", run.input_file);
   js.set("ranks", size);
   js.set("particles", n);
-  js.set("steps", steps);
+  js.set("steps", sim.step_count());
+  js.set("steps_this_run", steps);
   js.set("time", sim.time());
   js.set("wall_seconds", wall_seconds);
   js.set("seconds_stepping", step_s);
   js.set("seconds_per_step", per_step);
   js.set("us_per_particle_step", us_pps);
   js.set("ksp_iterations_total", sim.total_ksp_iterations());
-  js.set("ksp_iterations_mean", steps > 0 ? (double)sim.total_ksp_iterations() / steps : 0.0);
+  js.set("ksp_iterations_mean", sim.step_count() > 0 ? (double)sim.total_ksp_iterations() / sim.step_count() : 0.0);
   js.set("neighbour_rebuilds", sim.n_rebuilds());
   js.set("wall_crossings", sim.total_wall_crossings());
   js.set("wls_fallbacks", sim.total_fallbacks());
@@ -84,7 +86,7 @@ void write_summary(Simulation& sim, const RunSettings& run, double wall_seconds,
 
   std::printf("\n== cpm benchmark ==\nparticles %ld  ranks %d  steps %ld  wall %.3f s\n", n, size, steps, wall_seconds);
   std::printf("seconds per step %.5f  microseconds per particle-step %.3f  KSP iterations/step %.1f\n",
-              per_step, us_pps, steps > 0 ? (double)sim.total_ksp_iterations() / steps : 0.0);
+              per_step, us_pps, sim.step_count() > 0 ? (double)sim.total_ksp_iterations() / sim.step_count() : 0.0);
   std::printf("%-14s %10s %10s %7s %8s\n", "phase", "min [s]", "max [s]", "% step", "calls");
   for (auto& p : phases)
     std::printf("%-14s %10.4f %10.4f %7.1f %8ld\n", p.name.c_str(), p.min, p.max,

@@ -92,7 +92,7 @@ class Gauges : public Part {
     times_.push_back(sim.time());
     series_.push_back(eta);
     if (rank_ == 0 && f_) {
-      std::fprintf(f_.get(), "%.6f", sim.time());
+      std::fprintf(f_.get(), "%.9f", sim.time());
       for (double e : eta) std::fprintf(f_.get(), ",%.6e", e);
       std::fprintf(f_.get(), "\n");
       f_.flush();

@@ -74,9 +74,9 @@ class Sections : public Part {
       for (int k = 0; k < l.n; ++k, q += 3) {
         double y = l.y0 + (l.y1 - l.y0) * k / (l.n - 1);
         if (glob[q + 2] > 0)
-          std::fprintf(f_.get(), "%.6f,%s,%.6g,%.6g,%.6e,%.6e\n", sim.time(), l.name.c_str(), l.x, y, glob[q], glob[q + 1]);
+          std::fprintf(f_.get(), "%.9f,%s,%.6g,%.6g,%.6e,%.6e\n", sim.time(), l.name.c_str(), l.x, y, glob[q], glob[q + 1]);
         else
-          std::fprintf(f_.get(), "%.6f,%s,%.6g,%.6g,nan,nan\n", sim.time(), l.name.c_str(), l.x, y);
+          std::fprintf(f_.get(), "%.9f,%s,%.6g,%.6g,nan,nan\n", sim.time(), l.name.c_str(), l.x, y);
       }
     f_.flush();
   }

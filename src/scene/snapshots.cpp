@@ -1,6 +1,7 @@
 // Particle snapshots at chosen times inside a window (CSV: x, y, u, v, p, vorticity, free-surface
 // flag, kind), for the field plots. Vorticity = dv/dx - du/dy by the WLS gradient stencils of the
 // step's last evaluation. Gathered to rank 0.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -15,6 +16,7 @@ class Snapshots : public Part {
   Snapshots(Config& cfg, const PartContext& ctx) : dir_(ctx.run.output_dir) {
     times_ = cfg.get_double_list("times", {});
     if (times_.empty()) cfg.fail("times", "is required: a list of simulation times [s]");
+    std::sort(times_.begin(), times_.end());
     lo_ = cfg.get_vec("window_lo", Vec{-1e30, -1e30});
     hi_ = cfg.get_vec("window_hi", Vec{1e30, 1e30});
   }
@@ -25,6 +27,7 @@ class Snapshots : public Part {
     if (s.count("next")) next_ = (size_t)s.at("next").at(0);
   }
   void post_step(Simulation& sim) override {
+    if (sim.step_count() == 0) return;  // no stencils before the first step
     if (next_ >= times_.size() || sim.time() + 1e-12 < times_[next_]) return;
     const double wanted = times_[next_];
     while (next_ < times_.size() && sim.time() + 1e-12 >= times_[next_]) ++next_;

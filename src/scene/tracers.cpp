@@ -78,7 +78,7 @@ class Tracers : public Part {
     if (rank_ != 0 || !f_) return;
     for (size_t k = 0; k < n; ++k) {
       if (glob[5 * k + 4] != 1) continue;  // owned exactly once, or not reported
-      std::fprintf(f_.get(), "%.6f,%s,%ld,%.6e,%.6e,%.6e,%.6e\n", sim.time(), names_[k].c_str(), (long)ids_[k],
+      std::fprintf(f_.get(), "%.9f,%s,%ld,%.6e,%.6e,%.6e,%.6e\n", sim.time(), names_[k].c_str(), (long)ids_[k],
                    glob[5 * k], glob[5 * k + 1], glob[5 * k + 2], glob[5 * k + 3]);
     }
     f_.flush();

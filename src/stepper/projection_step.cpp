@@ -145,6 +145,8 @@ void Simulation::evaluate_at_current_positions() {
     // A particle whose second-order fit was refused gets p = 0 like a surface particle; fixed
     // particles never do.
     if (st_.fallback[i]) surface_[i] = 1;
+    // Optional second criterion (MPS): a particle much sparser than the lattice is on the surface.
+    if (p_.surface_pnd_ratio > 0 && pnd_[i] < p_.surface_pnd_ratio * n0_) surface_[i] = 1;
     if (kind[i] != (int)Kind::Fluid) surface_[i] = 0;
     sf[i] = surface_[i];
     if (kind[i] != (int)Kind::Fluid) continue;
@@ -395,6 +397,7 @@ void Simulation::fail(const std::string& what, const std::vector<int>& bad_local
     text.resize(len);
     MPI_Bcast(text.data(), (int)len, MPI_CHAR, first, comm_);
   }
+  failed_ = true;
   throw RunFailure(text);
 }
 

@@ -55,6 +55,7 @@ void Simulation::set_restart(const RestartInfo& r) {
   t_ = r.time;
   dt_ = r.dt;
   step_ = r.step;
+  first_step_ = r.step;
   ksp_total_ = r.ksp_total;
   stats_.vmax = r.vmax;
 }

@@ -66,6 +66,15 @@ for sig, how in ((signal.SIGTERM, "ranks"), (signal.SIGUSR1, "mpirun")):
         s = t.summary(out)
         t.check(r.returncode == 0 and s["status"] == "completed", f"{sig.name}: restart continues 20 steps (exit {r.returncode}, t = {s['time']:.4f} s)")
 
+# A wall-clock limit: the run checkpoints and stops by itself before it.
+out = os.path.join(a.work, "wall_limit")
+shutil.rmtree(out, ignore_errors=True)
+r = t.run(a, yaml, 2, out, ["--wall-limit", "4"], expect_code=None)
+ck = sorted(glob.glob(os.path.join(out, "checkpoints", "*.h5")))
+s = t.summary(out)
+t.check(r.returncode == 5 and ck and s["wall_seconds"] < 4.0 and "wall-clock" in s["status"],
+        f"--wall-limit 4: exit {r.returncode}, stopped after {s['wall_seconds']:.2f} s with {len(ck)} checkpoint(s): {s['status'][:60]!r}")
+
 # SIGKILL at several moments.
 for k, delay in enumerate((0.0, 0.4, 0.9, 1.5, 2.2)):
     out = os.path.join(a.work, f"kill_{k}")

@@ -6,8 +6,8 @@
 namespace cpm {
 
 // Checkpoints: the full state in one HDF5 file -- every particle field of the owned particles
-// (global datasets "particles/<field>"), time, step, dt, the last step's figures, each part's own
-// state ("parts/<part>/<key>"), and the configuration text. Collective.
+// (global datasets "particles_<field>"), time, step, dt, the last step's figures, each part's own
+// state ("part_<part>__<key>"), and the configuration text. Collective.
 void write_checkpoint(Simulation& sim, const std::string& path, const std::string& config_text);
 
 // Collective. Reads a checkpoint into an empty particle store (each rank a contiguous share of

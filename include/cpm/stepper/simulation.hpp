@@ -22,6 +22,7 @@ struct StepParams {
   Real re = 0;              // influence radius [m]
   Real skin = 0;            // Verlet skin [m]
   Real arc_radius = 0;      // arc-method circle radius [m]
+  Real surface_pnd_ratio = 0;  // also surface where n_i < ratio n0 (0: arc method only)
   WlsOptions wls;
   enum class Source { Pnd, Divergence, Mixed } source = Source::Mixed;
   Real gamma = 0.01;        // weight of the PND term in the mixed source
@@ -99,6 +100,8 @@ class Simulation {
   long total_wall_crossings() const { return crossings_total_; }
   long total_fallbacks() const { return fallback_total_; }
   long dt_reductions() const { return dt_reductions_; }
+  bool failed() const { return failed_; }
+  long steps_this_run() const { return step_ - first_step_; }
 
   // Handles of the fields the projection uses.
   ParticleStore::Handle h_vstar, h_pressure, h_surface, h_row;
@@ -139,7 +142,8 @@ class Simulation {
   StepStats stats_;
   long ksp_total_ = 0, n_rebuilds_ = 0, crossings_total_ = 0, fallback_total_ = 0;
   double seconds_stepping_ = 0;
-  long dt_reductions_ = 0;
+  long dt_reductions_ = 0, first_step_ = 0;
+  bool failed_ = false;
   Real dt_limit_ = 0;  // > 0: cap on the next step (a retry after a failure)
   void step_once();
 
