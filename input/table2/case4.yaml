@@ -12,8 +12,8 @@ walls:
   - {name: paddle, point: [-2.5, 0.0], normal: [1.0, 0.0]}
   - {name: end, point: [4.0, 0.0], normal: [-1.0, 0.0]}
 physics: {density: 1000.0, gravity: [0.0, -9.81]}
-time: {end: 5.0, courant: 0.25, dt_max: 1.0e-3}
-cpm: {max_speed: 5.0}
+time: {end: 5.0, courant: 0.25, dt_max: 1.0e-3, retries: 2}
+cpm: {max_speed: 5.0, wall_min_distance: 0.5, ppe_diagonal_shift: 1.0e-6}
 parts:
   wavemaker: {wall: paddle, depth: 0.14, height: 0.07, start_time: 0.0}
   structures:
@@ -21,6 +21,7 @@ parts:
       - {name: breakwater, x: 0.0, width: 0.10, height: 0.08}
   viscosity: {nu: 1.0e-6}
   shifting: {beta: 0.02}
+  collision: {distance: 0.6, restitution: 0.2}
   gauges:
     still_water_level: 0.14
     interval: 0.005

@@ -8,6 +8,7 @@ const std::vector<PartEntry>& builtin_parts() {
       {"structures", make_structures},
       {"viscosity", make_viscosity},
       {"shifting", make_shifting},
+      {"collision", make_collision},
       {"surge_front", make_surge_front},
       {"hydrostatic_check", make_hydrostatic_check},
       {"gauges", make_gauges},

@@ -23,8 +23,19 @@ class Viscosity : public Part {
     compute_geometry(ps, nl, sim.walls().planes(), sim.params().re, st_);
     compute_wls(nl, sim.params().wls, st_);
     const Real* v = ps.real(ps.vel);
+    // Free-surface flags of the last evaluation (r* of the previous step), from the particle
+    // field: it moves with the particles through rebuilds and checkpoints.
+    const std::int64_t* surf = ps.integer(sim.h_surface);
     Real img[kDim];
     for (int i = 0; i < ps.n_local(); ++i) {
+      // An explicit diffusion step is stable only with a diffusive stencil (sum of c_ij > 0).
+      // One-sided second-order Laplacians at the free surface can be anti-diffusive; there, and
+      // where the fit was refused, the viscous term is left out (the free-surface shear stress
+      // is negligible for water waves).
+      if (st_.fallback[i] || surf[i]) continue;
+      Real csum = 0;
+      for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e) csum += st_.valid[e] ? st_.lap[e] : 0.0;
+      if (!(csum > 0)) continue;
       Real lap[kDim] = {};
       for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e) {
         if (!st_.valid[e]) continue;

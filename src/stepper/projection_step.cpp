@@ -216,8 +216,9 @@ void Simulation::solve_pressure() {
         if (coo_slot_[e] >= 0 && !sf[j]) coo_values_[coo_slot_[e]] -= c;
       }
       b += div_w * div + pnd_w * (n0_ - pnd_[i]) / n0_;
-      // Negated so that the diagonal is positive (what BoomerAMG expects).
-      coo_values_[coo_diag_[i]] += sum_c;
+      // Negated so that the diagonal is positive (what BoomerAMG expects). The optional shift
+      // makes a fluid pocket without any free-surface particle (pure Neumann, singular) solvable.
+      coo_values_[coo_diag_[i]] += sum_c * (1 + p_.ppe_diagonal_shift);
       rhs_[kk] = -b;
     }
     ppe_->set_values(coo_values_, rhs_);

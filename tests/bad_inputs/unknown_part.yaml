@@ -1,4 +1,4 @@
-# expect: key 'parts.wavemaker2': unknown key (valid keys here: wavemaker, structures, viscosity, shifting, surge_front, hydrostatic_check, gauges
+# expect: key 'parts.wavemaker2': unknown key (valid keys here: wavemaker, structures, viscosity, shifting, collision, surge_front, hydrostatic_check, gauges
 scene: small tank
 domain: {lo: [-0.05, -0.05], hi: [0.45, 0.4]}
 particles: {spacing: 0.01}

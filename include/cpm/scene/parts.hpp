@@ -17,5 +17,6 @@ std::unique_ptr<Part> make_gauges(Config&, const PartContext&);
 std::unique_ptr<Part> make_sections(Config&, const PartContext&);
 std::unique_ptr<Part> make_tracers(Config&, const PartContext&);
 std::unique_ptr<Part> make_snapshots(Config&, const PartContext&);
+std::unique_ptr<Part> make_collision(Config&, const PartContext&);
 
 }  // namespace cpm

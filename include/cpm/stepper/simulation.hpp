@@ -22,6 +22,7 @@ struct StepParams {
   Real re = 0;              // influence radius [m]
   Real skin = 0;            // Verlet skin [m]
   Real arc_radius = 0;      // arc-method circle radius [m]
+  Real ppe_diagonal_shift = 0;  // relative shift of fluid PPE diagonals (0: none)
   Real surface_pnd_ratio = 0;  // also surface where n_i < ratio n0 (0: arc method only)
   WlsOptions wls;
   enum class Source { Pnd, Divergence, Mixed } source = Source::Mixed;
@@ -87,6 +88,8 @@ class Simulation {
   long step_count() const { return step_; }
   Real n0() const { return n0_; }
   const StepStats& last_stats() const { return stats_; }
+  // Per owned particle, from the last evaluation; indexed by the particle order of that step, so
+  // stale after a rebuild (read the free_surface particle field across steps).
   const std::vector<char>& surface() const { return surface_; }
   const std::vector<Real>& surface_normal() const { return normal_; }
   const std::vector<Real>& pnd() const { return pnd_; }
