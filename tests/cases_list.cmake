@@ -16,3 +16,11 @@ cpm_case(case_fields_output cases/check_fields_output.py)
 cpm_case(case_stop_and_kill cases/check_stop_and_kill.py)
 cpm_case(case_failures cases/check_failures.py)
 cpm_case(case_gauge_window cases/check_gauge_window.py)
+# Observed order of convergence (issue 5), the quick ladders of scripts/error_ladder.py.
+cpm_case(case_order_hydrostatic cases/check_convergence.py --case hydrostatic)
+cpm_case(case_order_dambreak cases/check_convergence.py --case dambreak)
+cpm_case(case_order_standing_wave cases/check_convergence.py --case standing_wave)
+cpm_case(case_order_solitary cases/check_convergence.py --case solitary)
+set_tests_properties(case_order_solitary PROPERTIES LABELS "case;slow")
+# Stability suite (issue 5), the short versions of scripts/stability_suite.py.
+cpm_case(case_stability cases/check_stability.py)

@@ -58,6 +58,7 @@ void write_summary(Simulation& sim, const RunSettings& run, double wall_seconds,
   js.set("wall_crossings", sim.total_wall_crossings());
   js.set("wls_fallbacks", sim.total_fallbacks());
   js.set("dt_reductions", sim.dt_reductions());
+  js.set("ksp_failures", sim.ksp_failures());
   js.set("parts", sim.part_names());
   js.set("fields", sim.particles().field_names());
   js.set("halo_fields", sim.particles().halo_field_names());

@@ -115,6 +115,14 @@ void LinearSystem::set_values(const std::vector<double>& values, const std::vect
   CPM_PETSC(VecRestoreArray(m.b, &pb));
 }
 
+void LinearSystem::set_rhs(const std::vector<double>& rhs) {
+  auto& m = *impl_;
+  PetscScalar* pb;
+  CPM_PETSC(VecGetArray(m.b, &pb));
+  for (int i = 0; i < m.n_local; ++i) pb[i] = rhs[i];
+  CPM_PETSC(VecRestoreArray(m.b, &pb));
+}
+
 SolveInfo LinearSystem::solve(std::vector<double>& xv) {
   auto& m = *impl_;
   PetscScalar* px;

@@ -1,7 +1,9 @@
 // Run diagnostics, always on: diagnostics.csv every `output.diagnostics_interval` steps with
 // time, energies (per unit width in 2D), volume error, free-surface count and solver figures,
-// the smallest particle distance, the signed PND drift of the interior and the step reductions.
+// the smallest particle distance, the signed PND drift of the interior, the step reductions, the
+// failed pressure solves and the pressure noise [Pa] (RMS over the interior, see pressure_noise).
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 
@@ -22,7 +24,7 @@ class Diagnostics : public Part {
     if (rank_ == 0)
       f_.open(path_, "time,step,dt,kinetic_energy,potential_energy,volume_error,n_surface,"
                      "ksp_iterations,ksp_residual,vmax,wls_fallbacks,wall_crossings,min_distance,pnd_drift,"
-                     "dt_reductions\n", sim.restart_time());
+                     "dt_reductions,ksp_failures,pressure_noise\n", sim.restart_time());
     return kPostStep;
   }
   void post_step(Simulation& sim) override {
@@ -62,20 +64,61 @@ class Diagnostics : public Part {
           drift[1] += 1;
         }
       }
+    double noise[2] = {0, 0}, gnoise[2];
+    if (st.r.size() == (size_t)nl.n_entries() && surf.size() >= (size_t)nn)
+      pressure_noise(sim, nn, noise);
+    MPI_Reduce(noise, gnoise, 2, MPI_DOUBLE, MPI_SUM, 0, sim.comm());
     double ge[2], grmin, gdrift[2];
     MPI_Reduce(e, ge, 2, MPI_DOUBLE, MPI_SUM, 0, sim.comm());
     MPI_Reduce(&rmin, &grmin, 1, MPI_DOUBLE, MPI_MIN, 0, sim.comm());
     MPI_Reduce(drift, gdrift, 2, MPI_DOUBLE, MPI_SUM, 0, sim.comm());
     if (rank_ != 0 || !f_) return;
     const StepStats& s = sim.last_stats();
-    std::fprintf(f_.get(), "%.9g,%ld,%.6g,%.9g,%.9g,%.6g,%ld,%d,%.4g,%.6g,%ld,%ld,%.4g,%.4g,%ld\n", sim.time(),
+    std::fprintf(f_.get(), "%.9g,%ld,%.6g,%.9g,%.9g,%.6g,%ld,%d,%.4g,%.6g,%ld,%ld,%.4g,%.4g,%ld,%ld,%.6g\n", sim.time(),
                  sim.step_count(), sim.dt(), ge[0], ge[1], s.volume_error, s.n_surface, s.solve.iterations,
                  s.solve.residual, s.vmax, s.n_fallback, s.wall_crossings, grmin / sim.params().L0,
-                 gdrift[1] > 0 ? gdrift[0] / gdrift[1] : 0.0, sim.dt_reductions());
+                 gdrift[1] > 0 ? gdrift[0] / gdrift[1] : 0.0, sim.dt_reductions(), sim.ksp_failures(),
+                 gnoise[1] > 0 ? std::sqrt(gnoise[0] / gnoise[1]) : 0.0);
     f_.flush();
   }
 
  private:
+  // Pressure noise: at each interior fluid particle, p_i minus the value at x_i of the weighted
+  // linear least-squares fit through its neighbours' pressures (itself and mirror images left
+  // out; weight 1 - (r/r_e)^2). Exact for a linear field (hydrostatics) at any particle layout,
+  // so what it measures is the particle-scale (checkerboard) part. Sums of squares and counts.
+  static void pressure_noise(Simulation& sim, int nn, double out[2]) {
+    const ParticleStore& ps = sim.particles();
+    const NeighborList& nl = sim.neighbors();
+    const Stencils& st = sim.stencils();
+    const auto& surf = sim.surface();
+    const Real* p = ps.real(sim.h_pressure);
+    const std::int64_t* kind = ps.integer(ps.kind);
+    const Real re = sim.params().re, L0 = sim.params().L0;
+    for (int i = 0; i < nn; ++i) {
+      if (kind[i] != (int)Kind::Fluid || surf[i]) continue;
+      Real A[(kDim + 1) * (kDim + 1)] = {}, b[kDim + 1] = {};
+      int m = 0;
+      for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e) {
+        const int j = nl.index[e];
+        if (nl.mask[e] || j == i || !st.valid[e]) continue;
+        const Real r = st.r[e] / re, w = 1 - r * r;
+        Real P[kDim + 1] = {1};
+        for (int d = 0; d < kDim; ++d) P[d + 1] = st.dx[(size_t)e * kDim + d] / L0;
+        for (int a = 0; a <= kDim; ++a) {
+          b[a] += w * P[a] * p[j];
+          for (int c = 0; c <= kDim; ++c) A[a * (kDim + 1) + c] += w * P[a] * P[c];
+        }
+        ++m;
+      }
+      Real cond = 0;
+      if (m < 2 * (kDim + 1) || !cholesky_solve(kDim + 1, A, b, 1, cond) || cond > 1e8) continue;
+      const double dev = p[i] - b[0];
+      out[0] += dev * dev;
+      out[1] += 1;
+    }
+  }
+
   std::string path_;
   long interval_;
   int rank_ = 0;

@@ -17,6 +17,9 @@ class Shifting : public Part {
     beta_ = cfg.get_double("beta", 0.04, 0.0, 1.0);
     max_shift_ = cfg.get_double("max_shift", 0.2, 0.0, 1.0);
     correct_ = cfg.get_bool("correct_velocity", true);
+    // Floor of the speed scale U: with U = U_max alone, water at rest gets no shifting, and a
+    // disordered start (perturbed lattice) can pair particles up undisturbed.
+    min_speed_ = cfg.get_double("min_speed", 0.0, 0.0, 100.0);
   }
   const char* name() const override { return "shifting"; }
   unsigned setup(Simulation&) override {
@@ -29,7 +32,7 @@ class Shifting : public Part {
     const NeighborList& nl = sim.neighbors();
     const Stencils& st = sim.stencils();
     const int n = ps.n_local();
-    Real umax = sim.last_stats().vmax;
+    Real umax = std::max<Real>(sim.last_stats().vmax, min_speed_);
     const Real L0 = sim.params().L0, dt = sim.dt();
     Real* x = ps.real(ps.pos);
     Real* v = ps.real(ps.vel);
@@ -91,7 +94,7 @@ class Shifting : public Part {
   void finish(Simulation&, Json& out) override { out.set("beta", beta_); }
 
  private:
-  Real beta_ = 0.04, max_shift_ = 0.2;
+  Real beta_ = 0.04, max_shift_ = 0.2, min_speed_ = 0;
   bool correct_ = true;
   PhaseId phase_ = 0;
 };

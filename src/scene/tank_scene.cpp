@@ -3,14 +3,51 @@
 
 #include "cpm/core/error.hpp"
 #include "cpm/core/log.hpp"
+#include "cpm/scene/initial_waves.hpp"
 #include "cpm/scene/parts.hpp"
 
 namespace cpm {
 namespace {
 
+// A water block; its top may carry an initial wave (fluid[].initial).
 struct Block {
   Vec lo, hi;
+  enum class Init { Still, Standing, Solitary } init = Init::Still;
+  CosineSurface cosine;
+  std::shared_ptr<GrimshawSolitary> solitary;
+  Real crest_x = 0;
+  Real eta(Real x) const {
+    if (init == Init::Standing) return 0;  // starts flat, moving
+    if (init == Init::Solitary) return solitary->eta(x - crest_x);
+    return 0;
+  }
 };
+
+// fluid[].initial: {type: still | standing_wave | solitary, ...}.
+void read_initial(Config& fc, Block& b, Real g, Real L0) {
+  if (!fc.has("initial")) return;
+  Config ic = fc.child("initial");
+  const std::string type = ic.get_string("type", "still", {"still", "standing_wave", "solitary"});
+  const Real depth = b.hi[1] - b.lo[1];
+  if (type == "standing_wave") {
+    // A flat lattice with the velocity of the linear standing wave at its zero crossing:
+    // eta = a cos(k (x - x0)) sin(w t), u = grad phi, phi = (a w / k) cos(k (x - x0)) cosh(k y) / sinh(k h),
+    // so the lattice keeps its exact mass and density (a shaped surface cannot: each column
+    // would hold a whole number of particles).
+    b.init = Block::Init::Standing;
+    b.cosine.amplitude = ic.require_double("amplitude", -depth / 2, depth / 2);
+    b.cosine.wavelength = ic.require_double("wavelength", 2 * L0, 1e6);
+    b.cosine.x0 = ic.get_double("x0", b.lo[0], -1e6, 1e6);
+    b.cosine.depth = depth;
+    b.cosine.gravity = g;
+  } else if (type == "solitary") {
+    b.init = Block::Init::Solitary;
+    const Real H = ic.require_double("height", 1e-6, 0.8 * depth);
+    b.crest_x = ic.require_double("crest_x", -1e6, 1e6);
+    b.solitary = std::make_shared<GrimshawSolitary>(depth, H, g);
+  }
+  ic.finish();
+}
 
 // Deterministic perturbation in [-1, 1] from (global id, component, seed): the same particle gets
 // the same offset at any rank count.
@@ -64,6 +101,9 @@ StepParams read_params(Config& cfg, Real L0) {
   p.source = src == "mixed" ? StepParams::Source::Mixed
                             : src == "pnd" ? StepParams::Source::Pnd : StepParams::Source::Divergence;
   p.gamma = nc.get_double("gamma", 0.01, 0.0, 1.0);
+  p.pnd_source_near_surface = nc.get_bool("pnd_source_near_surface", false);
+  p.pnd_term = nc.get_string("pnd_term", "position", {"position", "pressure"}) == "position"
+                   ? StepParams::PndTerm::Position : StepParams::PndTerm::Pressure;
   p.clamp_negative_pressure = nc.get_bool("clamp_negative_pressure", true);
   p.first_order_surface_gradient =
       nc.get_string("surface_gradient", "first", {"first", "second"}) == "first";
@@ -95,6 +135,10 @@ std::unique_ptr<Simulation> build_scene(Config& cfg, MPI_Comm comm, const std::s
   const Real L0 = pc.require_double("spacing", 1e-6, 10.0);
   Real perturb = pc.get_double("perturbation", 0.0, 0.0, 0.45);
   long seed = pc.get_int("seed", 1, 0);
+  // particles.extra: single fluid particles at given points, [x1, y1, x2, y2, ...] (splash
+  // droplets, seeding), at rest, after the blocks.
+  std::vector<double> extra = pc.get_double_list("extra", {});
+  if (extra.size() % kDim != 0) pc.fail("extra", "must list x, y pairs: [x1, y1, x2, y2, ...]");
   pc.finish();
   StepParams p = read_params(cfg, L0);
   if (max_steps_override > 0) {
@@ -113,7 +157,13 @@ std::unique_ptr<Simulation> build_scene(Config& cfg, MPI_Comm comm, const std::s
   auto fluid = cfg.child_list("fluid");
   if (fluid.empty()) cfg.fail("fluid", "is required: a list of water blocks, each {lo: [x, y], hi: [x, y]}");
   for (auto& fc : fluid) {
-    Block b{fc.require_vec("lo"), fc.require_vec("hi")};
+    Block b;
+    b.lo = fc.require_vec("lo");
+    b.hi = fc.require_vec("hi");
+    read_initial(fc, b, norm(p.gravity), L0);
+    const Real crest = b.init == Block::Init::Standing ? 1.5 * std::fabs(b.cosine.amplitude)
+                       : b.init == Block::Init::Solitary ? b.solitary->eta(0) : 0;
+    if (b.hi[1] + crest > dhi[1]) fc.fail("initial", "the initial wave reaches above the domain box");
     fc.finish();
     for (int d = 0; d < kDim; ++d) {
       if (b.hi[d] <= b.lo[d]) fc.fail("hi", "must be above lo in every component");
@@ -193,24 +243,59 @@ std::unique_ptr<Simulation> build_scene(Config& cfg, MPI_Comm comm, const std::s
   std::vector<Real> xs;
   std::vector<std::int64_t> ids;
   std::int64_t gid = 0;
+  std::vector<Real> vs;  // initial velocities of the kept particles
   for (auto& b : blocks) {
-    int nx = (int)std::lround((b.hi[0] - b.lo[0]) / L0), ny = (int)std::lround((b.hi[1] - b.lo[1]) / L0);
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i, ++gid) {
+    const int nx = (int)std::lround((b.hi[0] - b.lo[0]) / L0), ny0 = (int)std::lround((b.hi[1] - b.lo[1]) / L0);
+    // A column of a block with an initial wave holds round(height / L0) particles, evenly spread
+    // over the local water height (spacing within L0 / (2 height) of L0); other blocks are the
+    // plain lattice. Every rank walks the same loops, so the ids do not depend on the rank count.
+    const bool still = b.init != Block::Init::Solitary;
+    std::vector<int> ny(nx);
+    std::vector<Real> dy(nx);
+    for (int i = 0; i < nx; ++i) {
+      const Real col = b.hi[1] - b.lo[1] + b.eta(b.lo[0] + (i + 0.5) * L0);
+      ny[i] = still ? ny0 : std::max(1, (int)std::lround(col / L0));
+      dy[i] = still ? L0 : col / ny[i];
+    }
+    // Lattice blocks number row by row, a solitary-wave block column by column.
+    const int n_outer = still ? ny0 : nx;
+    for (int o = 0; o < n_outer; ++o)
+      for (int in = 0, n_in = still ? nx : ny[o]; in < n_in; ++in, ++gid) {
+        const int i = still ? in : o, j = still ? o : in;
         if (gid % size != rank) continue;
-        Real x = b.lo[0] + (i + 0.5) * L0, y = b.lo[1] + (j + 0.5) * L0;
+        Real x = b.lo[0] + (i + 0.5) * L0, y = b.lo[1] + (j + 0.5) * dy[i];
         Real pt[2] = {x, y};
         bool excluded = false;
         for (auto& part : sim->parts()) excluded = excluded || part->excludes_fluid(pt);
         if (excluded) continue;
+        Real u = 0, v = 0;
+        if (b.init == Block::Init::Solitary) {
+          u = b.solitary->u(x - b.crest_x, y - b.lo[1]);
+          v = b.solitary->v(x - b.crest_x, y - b.lo[1]);
+        } else if (b.init == Block::Init::Standing) {
+          b.cosine.velocity(x, y - b.lo[1], u, v);
+        }
         if (perturb > 0) {
           x += perturb * L0 * hashed_uniform(gid, 0, seed);
           y += perturb * L0 * hashed_uniform(gid, 1, seed);
         }
         xs.push_back(x);
         xs.push_back(y);
+        vs.push_back(u);
+        vs.push_back(v);
         ids.push_back(gid);
       }
+  }
+  for (size_t e = 0; e < extra.size() / kDim; ++e, ++gid) {
+    for (int d = 0; d < kDim; ++d)
+      if (extra[e * kDim + d] <= dlo[d] || extra[e * kDim + d] >= dhi[d])
+        pc.fail("extra", "particle " + std::to_string(e) + " lies outside the domain box");
+    if (gid % size != rank) continue;
+    for (int d = 0; d < kDim; ++d) {
+      xs.push_back(extra[e * kDim + d]);
+      vs.push_back(0.0);
+    }
+    ids.push_back(gid);
   }
   const size_t n_fluid_here = ids.size();
   std::vector<Real> fixed;
@@ -225,6 +310,7 @@ std::unique_ptr<Simulation> build_scene(Config& cfg, MPI_Comm comm, const std::s
     for (int d = 0; d < kDim; ++d) ps.real(ps.pos)[i * kDim + d] = xs[i * kDim + d];
     ps.integer(ps.gid)[i] = ids[i];
     ps.integer(ps.kind)[i] = (int)(i < n_fluid_here ? Kind::Fluid : Kind::Fixed);
+    for (int d = 0; d < kDim; ++d) ps.real(ps.vel)[i * kDim + d] = i < n_fluid_here ? vs[i * kDim + d] : 0.0;
   }
   }
   sim->set_output_dir(run.output_dir);

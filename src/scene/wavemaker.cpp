@@ -1,9 +1,20 @@
 // Piston wavemaker (Goring 1978): moves the named wall along its normal, so the mirror axis moves
 // with the paddle and its velocity and acceleration enter the mirror velocities and the Neumann
 // pressure condition (bc/walls.hpp).
+// It also measures what it puts in: the pressure force on the paddle per unit width,
+// F = int p dy over the wetted face (p by WLS at points half a spacing in front of the face,
+// every L0/2 up the face; dry points count 0), and the work W = int F U dt (trapezoidal rule on
+// the samples), written to wavemaker.csv and to summary.json (results.wavemaker). The energy
+// budget of the run is then E(t) - E(0) = W(t) - losses.
+#include <cmath>
+#include <cstdio>
+
 #include "cpm/core/error.hpp"
+#include "cpm/core/series_file.hpp"
+#include "cpm/core/timer.hpp"
 #include "cpm/core/log.hpp"
 #include "cpm/scene/goring.hpp"
+#include "cpm/operators/point_sampler.hpp"
 #include "cpm/scene/parts.hpp"
 #include "cpm/stepper/simulation.hpp"
 
@@ -11,7 +22,7 @@ namespace cpm {
 
 class Wavemaker : public Part {
  public:
-  Wavemaker(Config& cfg, const PartContext&) {
+  Wavemaker(Config& cfg, const PartContext& ctx) : path_(ctx.run.output_dir + "/wavemaker.csv") {
     wall_ = cfg.require_string("wall");
     cfg_file_ = cfg.file();
     key_ = cfg.full_key("wall");
@@ -20,6 +31,7 @@ class Wavemaker : public Part {
     if (H_ / h_ > 0.8) cfg.fail("height", "H/h must stay below 0.8 (the largest solitary wave is H/h = 0.83)");
     t0_ = cfg.get_double("start_time", 0.0, 0.0, 1e6);
     profile_ = cfg.get_string("profile", "kdv", {"kdv", "rayleigh"});
+    interval_ = cfg.get_double("force_interval", 0.002, 0.0, 1e3);
   }
   const char* name() const override { return "wavemaker"; }
   unsigned setup(Simulation& sim) override {
@@ -29,13 +41,47 @@ class Wavemaker : public Part {
     if (w < 0) throw InputError(cfg_file_, key_, "no wall named '" + wall_ + "' in walls");
     paddle_ = std::make_shared<GoringPaddle>(h_, H_, norm(sim.params().gravity), t0_, profile_ == "rayleigh");
     sim.walls().set_motion(w, paddle_);
+    wall_index_ = w;
+    phase_ = register_phase("wavemaker");
+    MPI_Comm_rank(sim.comm(), &rank_);
+    if (rank_ == 0)
+      f_.open(path_, "# paddle: displacement [m] and velocity [m/s] along its normal, pressure force [N/m] and work [J/m]\n"
+                     "time,displacement,velocity,force,work\n", sim.restart_time());
     log_info("cpm: wavemaker on wall '%s': Goring solitary wave (%s profile) h = %g m, H = %g m: stroke %.4f m, "
              "duration %.4f s from t = %g s, celerity %.4f m/s",
              wall_.c_str(), profile_ == "rayleigh" ? "Rayleigh" : "KdV", h_, H_, paddle_->stroke(),
              paddle_->duration(), t0_, paddle_->celerity());
-    return 0;
+    return kPostStep;
+  }
+  void save_state(Simulation&, PartState& s) const override { s["work"] = {work_, last_t_, last_power_, next_}; }
+  void restore_state(Simulation&, const PartState& s) override {
+    auto it = s.find("work");
+    if (it == s.end() || it->second.size() != 4) return;
+    work_ = it->second[0];
+    last_t_ = it->second[1];
+    last_power_ = it->second[2];
+    next_ = it->second[3];
+  }
+  void post_step(Simulation& sim) override {
+    Real disp, vel, acc;
+    paddle_->state(sim.time(), disp, vel, acc);
+    if (sim.time() + 1e-12 < next_) return;
+    next_ = interval_ > 0 ? interval_ * (std::floor(sim.time() / interval_ + 1e-9) + 1) : sim.time();
+    ScopedPhase ph(phase_);
+    const Real F = paddle_force(sim);
+    const double P = F * vel;
+    if (last_t_ >= 0) work_ += 0.5 * (P + last_power_) * (sim.time() - last_t_);
+    last_t_ = sim.time();
+    last_power_ = P;
+    peak_force_ = std::max(peak_force_, (double)F);
+    if (rank_ == 0 && f_) {
+      std::fprintf(f_.get(), "%.9f,%.6e,%.6e,%.6e,%.6e\n", sim.time(), disp, vel, F, work_);
+      f_.flush();
+    }
   }
   void finish(Simulation&, Json& out) override {
+    out.set("work", work_);
+    out.set("peak_force", peak_force_);
     out.set("depth", h_);
     out.set("height", H_);
     out.set("stroke", paddle_->stroke());
@@ -45,6 +91,38 @@ class Wavemaker : public Part {
   }
 
  private:
+  // Collective. Pressure force per unit width on the paddle face.
+  Real paddle_force(Simulation& sim) {
+    const MirrorPlane& pl = sim.walls().planes().plane(wall_index_);
+    const Real L0 = sim.params().L0, dy = 0.5 * L0;
+    // Points along the face (the normal turned by 90 degrees, pointing up), from the wall's point
+    // (on the bed) up to h + 2H.
+    const Vec n = pl.normal;
+    const Vec tng{-n[1], n[0]};
+    const Real sgn = tng[1] >= 0 ? 1 : -1;
+    std::vector<Vec> pts;
+    for (Real s = 0.5 * dy; s < h_ + 2 * H_; s += dy) {
+      Vec q;
+      for (int d = 0; d < kDim; ++d) q[d] = pl.point[d] + 0.5 * L0 * n[d] + sgn * s * tng[d];
+      pts.push_back(q);
+    }
+    ParticleStore& ps = sim.particles();
+    sim.halo().update(ps, {ps.pos, sim.h_pressure}, {}, sim.comm());
+    sampler_.bin(ps, sim.grid());
+    const std::vector<double> pv = sample_at_points(sim, sampler_, pts, ps.real(sim.h_pressure), 1, 0.75 * L0);
+    double F = 0;
+    for (double v : pv)
+      if (!std::isnan(v)) F += std::max(v, 0.0) * dy;
+    return F;
+  }
+
+  std::string path_;
+  int wall_index_ = -1, rank_ = 0;
+  Real interval_ = 0.002;
+  double next_ = 0, work_ = 0, last_t_ = -1, last_power_ = 0, peak_force_ = 0;
+  SeriesFile f_;
+  PointSampler sampler_;
+  PhaseId phase_ = 0;
   std::string wall_, cfg_file_, key_, profile_;
   Real h_ = 0, H_ = 0, t0_ = 0;
   std::shared_ptr<GoringPaddle> paddle_;

@@ -102,7 +102,10 @@ void Simulation::step_once() {
   solve_pressure();
   {
     ScopedPhase ph(ph_halo_);
-    halo_.update(ps_, {h_pressure}, {}, comm_);
+    if (h_qcorr >= 0)
+      halo_.update(ps_, {h_pressure, h_qcorr}, {}, comm_);
+    else
+      halo_.update(ps_, {h_pressure}, {}, comm_);
   }
   correct_and_move();
   for (auto* part : hook_post_pos_) part->post_position(*this);
@@ -199,15 +202,18 @@ void Simulation::solve_pressure() {
       if (row[i] < 0) continue;
       const int kk = k++;
       if (kind[i] != (int)Kind::Fluid) {
+        rhs_q_[kk] = 0.0;
         fixed_row(i, kk);
         continue;
       }
+      rhs_q_[kk] = 0.0;
       if (sf[i]) {
         coo_values_[coo_diag_[i]] = 1.0;
         rhs_[kk] = 0.0;
         continue;
       }
       Real div = 0, sum_c = 0, b = 0;
+      bool near_surface = false;
       const Real* vsi = &vs[(size_t)i * kDim];
       for (int e = nl_.offset[i]; e < nl_.offset[i + 1]; ++e) {
         if (!st_.valid[e]) continue;
@@ -222,8 +228,19 @@ void Simulation::solve_pressure() {
         sum_c += c;
         if (nl_.mask[e]) b -= c * walls_.image_pressure_offset(nl_.mask[e], &x[(size_t)j * kDim], rho, p_.gravity);
         if (coo_slot_[e] >= 0 && !sf[j]) coo_values_[coo_slot_[e]] -= c;
+        near_surface = near_surface || (sf[j] && kind[j] == (int)Kind::Fluid);
       }
-      b += div_w * div + pnd_w * (n0_ - pnd_[i]) / n0_;
+      // The PND term restores the density of particles with a full neighbourhood only: next to
+      // the surface, n < n0 is the truncated neighbourhood, and "restoring" it pumps energy into
+      // a moving surface (a solitary wave grew by 23 % over 10 h at h/L0 = 10; docs/stability.md).
+      const bool pnd_here = !near_surface || p_.pnd_source_near_surface;
+      const Real dn = (n0_ - pnd_[i]) / n0_;
+      const Real pnd_b = pnd_here ? pnd_w * dn : 0.0;
+      if (h_qcorr >= 0)
+        rhs_q_[kk] = -pnd_b;
+      else
+        b += pnd_b;
+      b += div_w * div;
       // Negated so that the diagonal is positive (what BoomerAMG expects). The optional shift
       // makes a fluid pocket without any free-surface particle (pure Neumann, singular) solvable.
       coo_values_[coo_diag_[i]] += sum_c * (1 + p_.ppe_diagonal_shift);
@@ -241,6 +258,7 @@ void Simulation::solve_pressure() {
   if (!stats_.solve.converged()) {
     // The failed system itself, for `cpm_ppe_replay` (try other -ppe_ solver options on it).
     ppe_->dump(out_dir_ + "/failed_ppe.petsc");
+    ++ksp_failures_;
     fail("pressure solver did not converge (KSP reason " + stats_.solve.reason_text + ", " +
              std::to_string(stats_.solve.iterations) + " iterations; system in " + out_dir_ +
              "/failed_ppe.petsc)", {});
@@ -252,6 +270,31 @@ void Simulation::solve_pressure() {
     if (sf[i]) val = 0;
     if (p_.clamp_negative_pressure && val < 0) val = 0;
     p[i] = val;
+  }
+  if (h_qcorr < 0) return;
+  // The PND term as a second right-hand side of the same matrix (the preconditioner is reused):
+  // q = 0 on the surface, homogeneous Neumann on walls and structures.
+  Real* q = ps_.real(h_qcorr);
+  {
+    ScopedPhase ph(ph_solve_);
+    ppe_->set_rhs(rhs_q_);
+    k = 0;
+    for (int i = 0; i < n; ++i)
+      if (row[i] >= 0) qsol_[k++] = q[i];
+    const SolveInfo qi = ppe_->solve(qsol_);
+    stats_.solve.iterations += qi.iterations;
+    if (!qi.converged()) {
+      ppe_->dump(out_dir_ + "/failed_ppe.petsc");
+      ++ksp_failures_;
+      fail("density-correction solve did not converge (KSP reason " + qi.reason_text + ", " +
+               std::to_string(qi.iterations) + " iterations; system in " + out_dir_ + "/failed_ppe.petsc)", {});
+    }
+  }
+  k = 0;
+  for (int i = 0; i < n; ++i) {
+    if (row[i] < 0) continue;
+    const Real val = qsol_[k++];
+    q[i] = sf[i] ? 0 : val;
   }
 }
 
@@ -293,6 +336,8 @@ void Simulation::correct_and_move() {
   const std::int64_t* kind = ps_.integer(ps_.kind);
   const Real rho = p_.rho;
   Real vmax = 0;
+  const Real* qc = h_qcorr >= 0 ? ps_.real(h_qcorr) : nullptr;
+  shift_.assign(qc ? (size_t)n * kDim : 0, 0.0);
   for (int i = 0; i < n; ++i) {
     if (kind[i] != (int)Kind::Fluid) continue;
     const bool first = surface_[i] && p_.first_order_surface_gradient;
@@ -312,13 +357,23 @@ void Simulation::correct_and_move() {
       v2 += v[q] * v[q];
     }
     vmax = std::max(vmax, v2);
+    if (qc) {
+      // Density correction of the position only: -dt^2 grad q / rho (same gradient stencil).
+      Real gq[kDim] = {};
+      for (int e = nl_.offset[i]; e < nl_.offset[i + 1]; ++e) {
+        if (!st_.valid[e]) continue;
+        const Real dq = qc[nl_.index[e]] - qc[i];
+        for (int d = 0; d < kDim; ++d) gq[d] += a[(size_t)e * kDim + d] * dq;
+      }
+      for (int d = 0; d < kDim; ++d) shift_[(size_t)i * kDim + d] = -dt_ * dt_ * gq[d] / rho;
+    }
   }
   // Positions after all gradients are taken (the loop above reads x of neighbours at r*).
   for (int i = 0; i < n; ++i) {
     if (kind[i] != (int)Kind::Fluid) continue;
     for (int d = 0; d < kDim; ++d) {
       size_t q = (size_t)i * kDim + d;
-      x[q] = pos_old_[q] + 0.5 * dt_ * (vel_old_[q] + v[q]);
+      x[q] = pos_old_[q] + 0.5 * dt_ * (vel_old_[q] + v[q]) + (qc ? shift_[q] : 0.0);
     }
   }
   Real g;

@@ -16,6 +16,8 @@ Simulation::Simulation(MPI_Comm comm, const StepParams& p) : comm_(comm), p_(p) 
   h_pressure = ps_.add_real("pressure", 1, true);
   h_surface = ps_.add_int("free_surface", true);
   h_row = ps_.add_int("ppe_row", true);
+  if (p_.pnd_term == StepParams::PndTerm::Position && p_.source == StepParams::Source::Mixed && p_.gamma > 0)
+    h_qcorr = ps_.add_real("pnd_correction", 1, true);
   ps_.set_halo_real(ps_.vel, true);  // image v* of a ghost source uses its v^k
   ph_migrate_ = register_phase("migrate");
   ph_halo_ = register_phase("halo");
@@ -217,6 +219,8 @@ void Simulation::build_ppe_pattern() {
   coo_values_.assign(rows.size(), 0.0);
   rhs_.assign(n_rows_local_, 0.0);
   psol_.assign(n_rows_local_, 0.0);
+  rhs_q_.assign(n_rows_local_, 0.0);
+  qsol_.assign(n_rows_local_, 0.0);
   ppe_->set_pattern(n_rows_local_, rows, cols);
 }
 

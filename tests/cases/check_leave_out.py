@@ -6,7 +6,8 @@ import cpmtest as t
 
 a = t.args()
 core_phases = ["migrate", "halo", "neighbours", "predict", "free_surface", "wls", "assembly", "solve", "correct"]
-core_fields = ["position", "velocity", "vstar", "pressure", "global_id", "kind", "free_surface", "ppe_row"]
+# pnd_correction: the density-correction potential of the default method (cpm.pnd_term: position)
+core_fields = ["position", "velocity", "vstar", "pressure", "pnd_correction", "global_id", "kind", "free_surface", "ppe_row"]
 out = os.path.join(a.work, "plain")
 t.run(a, os.path.join(t.ROOT, "input", "hydrostatic.yaml"), 2, out, ["--max-steps", "3"])
 s = t.summary(out)
@@ -27,4 +28,14 @@ t.run(a, path, 2, out, ["--max-steps", "3"])
 s = t.summary(out)
 t.check(s["parts"] == ["viscosity", "shifting", "hydrostatic_check", "diagnostics", "checkpoint"], f"parts built: {s['parts']}")
 t.check(s["phase_names"] == core_phases + ["viscosity", "shifting"], f"phases: {s['phase_names']}")
+
+# The divergence-only source needs no density-correction field.
+text = open(os.path.join(t.ROOT, "input", "hydrostatic.yaml")).read().replace(
+    "physics:", "cpm: {source: divergence}\nphysics:")
+path = os.path.join(a.work, "divergence.yaml")
+open(path, "w").write(text)
+out = os.path.join(a.work, "divergence")
+t.run(a, path, 2, out, ["--max-steps", "3"])
+s = t.summary(out)
+t.check("pnd_correction" not in s["fields"] + s["halo_fields"], f"source: divergence: fields {s['fields']}")
 t.done()

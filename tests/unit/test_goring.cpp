@@ -55,3 +55,39 @@ TEST(Goring, RayleighProfile) {
   }
   EXPECT_NEAR(vmax, r.celerity() * 0.07 / 0.21, 1e-4);
 }
+
+// Grimshaw's third-order solitary wave (initial condition of fluid[].initial: solitary): crest
+// height, symmetry, the kinematic flux Q(X) = int_0^{h+eta} u dy = c eta that a wave of permanent
+// form must carry (independent of how u was written down), and v from continuity.
+#include "cpm/scene/initial_waves.hpp"
+
+TEST(Grimshaw, CrestSymmetryAndFlux) {
+  const double h = 0.1, g = 9.81;
+  for (double H : {0.02, 0.05}) {
+    GrimshawSolitary w(h, H, g);
+    EXPECT_NEAR(w.eta(0.0), H, 1e-12);
+    EXPECT_NEAR(w.eta(0.3), w.eta(-0.3), 1e-14);
+    EXPECT_LT(w.eta(3 / w.decay()), 0.02 * H);
+    const double eps = H / h;
+    EXPECT_NEAR(w.celerity(), std::sqrt(g * h * (1 + eps - eps * eps / 20 - 3 * eps * eps * eps / 70)), 1e-12);
+    for (double X : {0.0, 0.5 / w.decay(), 1.0 / w.decay(), 2.0 / w.decay()}) {
+      const double top = h + w.eta(X);
+      double Q = 0;
+      const int n = 400;
+      for (int k = 0; k <= n; ++k) Q += (k == 0 || k == n ? 1 : (k % 2 ? 4 : 2)) * w.u(X, k * top / n);
+      Q *= top / n / 3;
+      // Third-order theory: the flux matches c eta to O(eps^4) of c h.
+      EXPECT_NEAR(Q, w.celerity() * w.eta(X), 2 * std::pow(eps, 4) * w.celerity() * h) << "H " << H << " X " << X;
+    }
+  }
+}
+
+TEST(Grimshaw, VerticalVelocityFromContinuity) {
+  GrimshawSolitary w(0.1, 0.03, 9.81);
+  const double X = 0.8 / w.decay(), y = 0.07, e = 1e-4;
+  EXPECT_EQ(w.v(X, 0.0), 0.0);
+  EXPECT_NEAR(w.v(X, y), -w.v(-X, y), 1e-12);
+  EXPECT_GT(w.v(X, y), 0.0);  // water rises ahead of the crest (X > 0: the wave moves in +x)
+  const double div = (w.u(X + e, y) - w.u(X - e, y)) / (2 * e) + (w.v(X, y + e) - w.v(X, y - e)) / (2 * e);
+  EXPECT_NEAR(div, 0.0, 1e-6);
+}

@@ -36,6 +36,9 @@ class LinearSystem {
                    const std::vector<std::int64_t>& cols);
   // Collective. Values in pattern order; rhs of the owned rows.
   void set_values(const std::vector<double>& values, const std::vector<double>& rhs);
+  // Collective. A new right-hand side for the assembled matrix: the next solve reuses the
+  // preconditioner built for it.
+  void set_rhs(const std::vector<double>& rhs);
   // Collective. x: initial guess in, solution out (owned rows).
   SolveInfo solve(std::vector<double>& x);
   // The code's default solver options (without the prefix): GMRES + hypre BoomerAMG.

@@ -28,6 +28,14 @@ struct StepParams {
   WlsOptions wls;
   enum class Source { Pnd, Divergence, Mixed } source = Source::Mixed;
   Real gamma = 0.01;        // weight of the PND term in the mixed source
+  // Where the PND term acts: Position (default) solves it as a second right-hand side q of the
+  // same matrix and moves the particles by -dt^2 grad q / rho without touching their velocity;
+  // Pressure adds it to the pressure source (the classical mixed source), so it also kicks the
+  // velocities, which heats a disordered particle set (docs/stability.md).
+  enum class PndTerm { Position, Pressure } pnd_term = PndTerm::Position;
+  // Apply the PND term also to interior particles with a free-surface neighbour (whose PND is
+  // short of n0 because the surface truncates their neighbourhood, not because they are sparse).
+  bool pnd_source_near_surface = false;
   bool clamp_negative_pressure = true;
   bool first_order_surface_gradient = true;
   Real wall_min_distance = 0;  // [m]
@@ -104,11 +112,15 @@ class Simulation {
   long total_wall_crossings() const { return crossings_total_; }
   long total_fallbacks() const { return fallback_total_; }
   long dt_reductions() const { return dt_reductions_; }
+  // Pressure solves that did not converge (each one fails its step; time.retries may redo it).
+  long ksp_failures() const { return ksp_failures_; }
   bool failed() const { return failed_; }
   long steps_this_run() const { return step_ - first_step_; }
 
   // Handles of the fields the projection uses.
   ParticleStore::Handle h_vstar, h_pressure, h_surface, h_row;
+  // The position-correction potential q (only with cpm.pnd_term: position; else -1).
+  ParticleStore::Handle h_qcorr = -1;
 
   // The PPE options in force (for summary.json).
   std::vector<std::pair<std::string, std::string>> ppe_options() const;
@@ -146,17 +158,17 @@ class Simulation {
   StepStats stats_;
   long ksp_total_ = 0, n_rebuilds_ = 0, crossings_total_ = 0, fallback_total_ = 0;
   double seconds_stepping_ = 0;
-  long dt_reductions_ = 0, first_step_ = 0;
+  long dt_reductions_ = 0, first_step_ = 0, ksp_failures_ = 0;
   bool failed_ = false;
   Real dt_limit_ = 0;  // > 0: cap on the next step (a retry after a failure)
   void step_once();
 
-  std::vector<Real> pos_build_, pos_old_, vel_old_, pnd_, normal_, acc_;
+  std::vector<Real> pos_build_, pos_old_, vel_old_, pnd_, normal_, acc_, shift_;
   std::vector<Real> wall_disp_build_;
   std::vector<char> surface_;
   std::vector<int> coo_slot_;           // per neighbour entry: slot in COO values, -1 if none
   std::vector<int> coo_diag_;           // per owned fluid particle: diagonal slot
-  std::vector<double> coo_values_, rhs_, psol_;
+  std::vector<double> coo_values_, rhs_, psol_, rhs_q_, qsol_;
   int n_rows_local_ = 0;
 
   int ph_migrate_, ph_halo_, ph_neigh_, ph_fs_, ph_wls_, ph_asm_, ph_solve_, ph_correct_,

@@ -1,0 +1,263 @@
+#!/usr/bin/env python3
+"""Stability on stiff and extreme cases (issue 5): runs every case of input/stability/ to its end
+time and records, from diagnostics.csv and summary.json,
+
+  steps, outcome, pressure noise (max after start-up, / rho g h), volume drift (max |PND drift|
+  of the interior), energy created beyond the work put in ((E(t) - E(0) - W(t)) / rho g h^3,
+  max over the run), kinetic energy after start-up (/ rho g h^3), minimum neighbour distance
+  [L0], particles through walls, WLS fallbacks, KSP failures, dt reductions,
+
+and the case's own figures (probe peaks, K_T, the viscous-limit warning). Writes
+OUT/stability.csv and OUT/stability.md (the table of docs/stability.md).
+
+  scripts/stability_suite.py             # the full cases (about 20 min on 2 cores)
+  scripts/stability_suite.py --short     # the ctest's short versions (a few minutes)
+  scripts/stability_suite.py --cases still_water,splash
+
+Standard library only (the ctest imports it).
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+RHO, G = 1000.0, 9.81
+
+
+def read_csv(path):
+    with open(path) as f:
+        rows = [ln for ln in f if not ln.startswith("#")]
+    head = rows[0].strip().split(",")
+    cols = {h: [] for h in head}
+    for ln in rows[1:]:
+        parts = ln.strip().split(",")
+        if len(parts) != len(head):
+            continue
+        for h, v in zip(head, parts):
+            cols[h].append(float(v) if v not in ("", "nan") else float("nan"))
+    return cols
+
+
+class Case:
+    """One stability case: an input, edits for variants, the depth scale h and the start-up time."""
+
+    def __init__(self, name, yaml, h, startup, edits=(), short_edits=(), ranks=2, checks=None, note=""):
+        self.name, self.yaml, self.h, self.startup = name, yaml, h, startup
+        self.edits, self.short_edits, self.ranks = list(edits), list(short_edits), ranks
+        self.checks = checks or (lambda r: [])
+        self.note = note
+
+    def text(self, short):
+        s = open(os.path.join(ROOT, self.yaml)).read()
+        for pat, rep in self.edits + (self.short_edits if short else []):
+            s2 = re.sub(pat, rep, s, count=1)
+            if s2 == s:
+                raise RuntimeError(f"{self.name}: edit {pat!r} matched nothing in {self.yaml}")
+            s = s2
+        return s
+
+
+def end_time(pat):
+    return (r"end:\s*[0-9.]+", f"end: {pat}")
+
+
+def still_checks(r):
+    return [(r["ke_after_startup"] < 1e-6, f"kinetic energy after start-up {r['ke_after_startup']:.2e} rho g h^3 < 1e-6"),
+            (r["volume_drift"] < 0.005, f"volume drift {100 * r['volume_drift']:.3f} % < 0.5 %")]
+
+
+def completed(r):
+    return [(r["status"] == "completed", f"ran to its end ({r['status']})"),
+            (r["nan"] == 0, "no NaN in the diagnostics")]
+
+
+CASES = [
+    Case("still_water", "input/stability/still_water.yaml", 0.4, 1.0,
+         short_edits=[end_time("3.0")], checks=still_checks,
+         note="lattice tank, 20,000 steps"),
+    Case("perturbed_0.2", "input/stability/perturbed.yaml", 0.4, 1.0,
+         edits=[(r"perturbation:\s*[0-9.]+", "perturbation: 0.2")], short_edits=[end_time("1.0")],
+         note="still water from a lattice perturbed by 0.2 L0"),
+    Case("perturbed_0.3", "input/stability/perturbed.yaml", 0.4, 1.0,
+         edits=[(r"perturbation:\s*[0-9.]+", "perturbation: 0.3")], short_edits=[end_time("1.0")],
+         note="still water from a lattice perturbed by 0.3 L0"),
+    Case("dambreak_wall", "input/stability/dambreak_wall.yaml", 0.1143, 0.0,
+         short_edits=[end_time("0.25")], note="dam break striking the far wall, probes on it"),
+    Case("courant_0.25", "input/stability/courant.yaml", 0.1143, 0.0,
+         edits=[(r"courant:\s*[0-9.]+", "courant: 0.25")], short_edits=[end_time("0.2")],
+         note="dam break, Courant 0.25"),
+    Case("courant_0.5", "input/stability/courant.yaml", 0.1143, 0.0,
+         edits=[(r"courant:\s*[0-9.]+", "courant: 0.5")], short_edits=[end_time("0.2")],
+         note="dam break, Courant 0.5"),
+    Case("courant_1.0", "input/stability/courant.yaml", 0.1143, 0.0,
+         edits=[(r"courant:\s*[0-9.]+", "courant: 1.0")], short_edits=[end_time("0.2")],
+         note="dam break, Courant 1.0"),
+    Case("stiff_viscous", "input/stability/stiff_viscous.yaml", 0.1143, 0.0,
+         short_edits=[end_time("0.1")], note="nu = 0.02 m^2/s: the explicit viscous limit binds"),
+    Case("splash", "input/stability/splash.yaml", 0.4, 0.0,
+         short_edits=[end_time("0.5")], note="isolated droplets falling on still water"),
+    Case("steep_solitary_0.6", "input/stability/steep_solitary.yaml", 0.14, 0.0,
+         short_edits=[end_time("2.2")], note="H/h = 0.6 over the breakwater, L0 = 0.01 m"),
+    Case("steep_solitary_0.7", "input/stability/steep_solitary.yaml", 0.14, 0.0,
+         edits=[(r"height:\s*0\.084", "height: 0.098")], short_edits=[end_time("2.2")],
+         note="H/h = 0.7 over the breakwater, L0 = 0.01 m"),
+]
+BY_NAME = {c.name: c for c in CASES}
+
+
+def env():
+    e = dict(os.environ)
+    e.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
+    return e
+
+
+def run_case(case, out_root, cpm, mpiexec, short, timeout):
+    d = os.path.join(out_root, case.name)
+    os.makedirs(d, exist_ok=True)
+    inp = os.path.join(d, "input.yaml")
+    open(inp, "w").write(case.text(short))
+    cmd = [mpiexec, "--oversubscribe", "--bind-to", "none", "-n", str(case.ranks), cpm, inp, "--output", d]
+    try:
+        r = subprocess.run(cmd, capture_output=True, text=True, env=env(), timeout=timeout)
+        code, log = r.returncode, r.stdout + r.stderr
+    except subprocess.TimeoutExpired:
+        code, log = 124, f"timed out after {timeout} s (a hang?)"
+    open(os.path.join(d, "run.log"), "w").write(log)
+    return d, code, log
+
+
+def measure(case, d, code, log):
+    s = json.load(open(os.path.join(d, "summary.json"))) if os.path.exists(os.path.join(d, "summary.json")) else {}
+    c = read_csv(os.path.join(d, "diagnostics.csv"))
+    h = case.h
+    eref = RHO * G * h ** 3
+    t = c["time"]
+    E = [k + p for k, p in zip(c["kinetic_energy"], c["potential_energy"])]
+    work_t, work_w = [], []
+    wm = os.path.join(d, "wavemaker.csv")
+    if os.path.exists(wm):
+        w = read_csv(wm)
+        work_t, work_w = w["time"], w["work"]
+
+    def work_at(x):
+        if not work_t or x <= work_t[0]:
+            return 0.0
+        for i in range(1, len(work_t)):
+            if work_t[i] >= x:
+                f = (x - work_t[i - 1]) / (work_t[i] - work_t[i - 1])
+                return work_w[i - 1] + f * (work_w[i] - work_w[i - 1])
+        return work_w[-1]
+    after = [i for i, x in enumerate(t) if x >= case.startup and i > 0]
+    nan = sum(1 for col in c.values() for v in col if isinstance(v, float) and math.isnan(v))
+    r = {
+        "case": case.name,
+        "status": s.get("status", f"exit {code}"),
+        "exit": code,
+        "steps": s.get("steps", int(c["step"][-1]) if c["step"] else 0),
+        "end_time": t[-1] if t else 0.0,
+        "particles": s.get("particles", 0),
+        "wall_seconds": s.get("wall_seconds", float("nan")),
+        "pressure_noise": max((c["pressure_noise"][i] for i in after), default=0.0) / (RHO * G * h),
+        "volume_drift": max((abs(c["pnd_drift"][i]) for i in after), default=0.0),
+        "energy_created": max((E[i] - E[0] - work_at(t[i]) for i in range(len(t))), default=0.0) / eref,
+        "ke_after_startup": max((c["kinetic_energy"][i] for i in after), default=0.0) / eref,
+        "work_in": (work_w[-1] / eref) if work_w else 0.0,
+        "min_distance": min((v for v in c["min_distance"][1:] if not math.isnan(v)), default=float("nan")),
+        "wall_crossings": s.get("wall_crossings", int(sum(c["wall_crossings"]))),
+        "wls_fallbacks": s.get("wls_fallbacks", int(sum(c["wls_fallbacks"]))),
+        "ksp_failures": s.get("ksp_failures", int(c["ksp_failures"][-1]) if c["ksp_failures"] else 0),
+        "dt_reductions": s.get("dt_reductions", int(c["dt_reductions"][-1]) if c["dt_reductions"] else 0),
+        "nan": nan,
+        "viscous_warning": int("explicit viscous limit" in log),
+        "diagnosis": "",
+    }
+    if r["status"] != "completed":
+        m = re.search(r"cpm: (error|failure)[^\n]*", log) or re.search(r"[^\n]*(failed|did not converge)[^\n]*", log)
+        r["diagnosis"] = m.group(0)[:200] if m else log.strip().splitlines()[-1][:200] if log.strip() else ""
+    probes = s.get("results", {}).get("probes", {})
+    if probes:
+        best = max(probes.items(), key=lambda kv: kv[1]["peak_pressure"] if kv[1]["peak_pressure"] is not None else -1)
+        r["probe_peak"] = f"{best[0]} {best[1]['peak_pressure']:.0f} Pa at {best[1]['peak_time']:.4f} s"
+    g = s.get("results", {}).get("gauges", {})
+    if "crests" in g:
+        r["crests"] = " ".join(f"{n} {v['crest_height']:.4f}" for n, v in g["crests"].items())
+    return r
+
+
+def checks_for(case, r):
+    out = completed(r)
+    out.append((r["wall_crossings"] == 0, f"wall crossings {r['wall_crossings']}"))
+    out.append((r["energy_created"] < 0.05 * max(1.0, r["work_in"]) + 1e-3,
+                f"energy created beyond the work in {r['energy_created']:.2e} rho g h^3"))
+    if case.name == "stiff_viscous":
+        out.append((r["viscous_warning"] == 1, "the viscous-limit warning was given"))
+    out += case.checks(r)
+    return out
+
+
+FIELDS = ["case", "status", "exit", "steps", "end_time", "particles", "wall_seconds", "pressure_noise", "volume_drift",
+          "energy_created", "ke_after_startup", "work_in", "min_distance", "wall_crossings", "wls_fallbacks",
+          "ksp_failures", "dt_reductions", "viscous_warning", "nan", "probe_peak", "crests", "diagnosis", "checks"]
+
+
+def suite(names, out_root, cpm, mpiexec, short=False, timeout=3600, log=print):
+    rows = []
+    for n in names:
+        case = BY_NAME[n]
+        d, code, text = run_case(case, out_root, cpm, mpiexec, short, timeout)
+        r = measure(case, d, code, text)
+        ch = checks_for(case, r)
+        r["checks"] = "pass" if all(ok for ok, _ in ch) else "FAIL: " + "; ".join(w for ok, w in ch if not ok)
+        r["_checks"] = ch
+        rows.append(r)
+        log(f"{n:20s} {r['status']:10s} {r['steps']:6d} steps  noise {r['pressure_noise']:.2e}  drift {r['volume_drift']:.2e}  "
+            f"E+ {r['energy_created']:+.2e}  dmin {r['min_distance']:.3f}  crossings {r['wall_crossings']}  "
+            f"fallbacks {r['wls_fallbacks']}  ksp fail {r['ksp_failures']}  dt red. {r['dt_reductions']}  {r['checks']}")
+    return rows
+
+
+def write(rows, out_root):
+    os.makedirs(out_root, exist_ok=True)
+    with open(os.path.join(out_root, "stability.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=FIELDS, extrasaction="ignore")
+        w.writeheader()
+        for r in rows:
+            w.writerow(r)
+    with open(os.path.join(out_root, "stability.md"), "w") as f:
+        f.write("| case | outcome | steps | p noise [ρgh] | vol. drift | E created [ρgh³] | E_k after start [ρgh³] | "
+                "d_min [L0] | through walls | WLS fallbacks | KSP failures | Δt reductions | case figures |\n")
+        f.write("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
+        for r in rows:
+            extra = "; ".join(x for x in (r.get("probe_peak", ""), r.get("crests", ""),
+                                          "viscous-limit warning" if r["viscous_warning"] else "") if x)
+            f.write(f"| {r['case']} | {r['status']}{'' if r['checks'] == 'pass' else ' (' + r['checks'] + ')'} | {r['steps']} | "
+                    f"{r['pressure_noise']:.2e} | {100 * r['volume_drift']:.2f} % | {r['energy_created']:+.2e} | "
+                    f"{r['ke_after_startup']:.1e} | {r['min_distance']:.3f} | {r['wall_crossings']} | {r['wls_fallbacks']} | "
+                    f"{r['ksp_failures']} | {r['dt_reductions']} | {extra} |\n")
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--cases", default=",".join(BY_NAME), help="comma-separated: " + ", ".join(BY_NAME))
+    p.add_argument("--out", default=os.path.join(ROOT, "results", "stability"))
+    p.add_argument("--cpm", default=os.path.join(ROOT, "build", "cpm"))
+    p.add_argument("--mpiexec", default="mpiexec")
+    p.add_argument("--short", action="store_true", help="the short versions of the ctest")
+    a = p.parse_args()
+    names = [n for n in a.cases.split(",") if n]
+    for n in names:
+        if n not in BY_NAME:
+            p.error(f"--cases: unknown case '{n}'; allowed: {', '.join(BY_NAME)}")
+    rows = suite(names, a.out, a.cpm, a.mpiexec, a.short)
+    write(rows, a.out)
+    print(f"wrote {os.path.join(a.out, 'stability.csv')} and stability.md")
+    sys.exit(0 if all(r["checks"] == "pass" for r in rows) else 1)
+
+
+if __name__ == "__main__":
+    main()
