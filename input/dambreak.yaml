@@ -14,5 +14,6 @@ physics: {density: 1000.0, gravity: [0.0, -9.81]}
 time: {end: 0.17, courant: 0.25, dt_max: 2.0e-4}
 parts:
   shifting: {beta: 0.02}
+  collision: {distance: 0.6, restitution: 0.2}   # without it a/80 blew up at T = 2.34 (near-bed clumps)
   surge_front: {column_width: 0.05715, reference: data/martin_moyce_1952_a225in.csv, T_max: 3.0}
 output: {log_interval: 100}

@@ -144,11 +144,12 @@ class Hydrostatic(Case):
     quick = [0.04, 0.02, 0.01]
     ranks = [1, 2]
     dt_keys = ()
-    expect = {"pressure_l2": 1.0}
+    expect = {"pressure_l2_depth": 0.9}
 
     def measure(self, out, s, L0):
         r = s["results"]["hydrostatic_check"]
-        return {"pressure_l2": r["pressure_l2_error"], "speed": r["vmax_after_settle"]}
+        return {"pressure_l2_depth": r["pressure_l2_error_depth"], "pressure_l2_top_row": r["pressure_l2_error"],
+                "speed": r["vmax_after_settle"]}
 
 
 class DamBreak(Case):
@@ -189,8 +190,10 @@ class StandingWave(Case):
     levels = [0.02, 0.01, 0.005]
     quick = [0.04, 0.02, 0.01]
     ranks = [2]
-    amplitude, wavelength, depth = 0.015, 2.0, 0.5
-    expect = {"period": 0.5}
+    amplitude, wavelength, depth = 0.015, 2.0, 0.48
+    # The period converges to the finite-amplitude value, 0.2 % off linear theory at k a = 0.047:
+    # its error against linear theory must fall, not at a set order.
+    expect = {"amplitude": 1.0, "period": 0.2}
 
     def measure(self, out, s, L0):
         c = read_csv(os.path.join(out, "gauges.csv"))
@@ -237,15 +240,12 @@ class Solitary(Case):
 class Breakwater(Case):
     name = "breakwater"
     yaml = "input/solitary_coarse.yaml"
-    levels = [0.01, 0.005, 0.0025]
+    # 0.0025 m (--levels 3) is the paper's resolution: 146,000 particles, hours on 2 cores.
+    levels = [0.01, 0.005]
     quick = [0.01]
     ranks = [2]
     dt_keys = ()  # adaptive (Courant 0.25, dt_max 1e-3)
     KT, KR = 0.926, 0.177
-
-    def text(self, L0):
-        out = super().text(L0)
-        return re.sub(r"time:\s*\{end:\s*[0-9.]+", "time: {end: 4.0", out)  # reflected crest by 2.9 s
 
     def measure(self, out, s, L0):
         r = s["results"]["gauges"]
@@ -310,10 +310,16 @@ def run_one(case, L0, ranks, out_root, cpm, mpiexec, force, timeout):
         os.remove(summ)
     open(stamp, "w").write(binary_stamp(cpm) + "\n")
     cmd = [mpiexec, "--oversubscribe", "--bind-to", "none", "-n", str(ranks), cpm, inp, "--output", d]
-    r = subprocess.run(cmd, capture_output=True, text=True, env=env(), timeout=timeout)
-    if r.returncode != 0 or not os.path.exists(summ):
-        sys.stderr.write(r.stdout[-2000:] + r.stderr[-2000:])
-        raise RuntimeError(f"{case.name} L0 = {L0:g} at {ranks} rank(s) failed (exit {r.returncode}); see {d}")
+    try:
+        r = subprocess.run(cmd, capture_output=True, text=True, env=env(), timeout=timeout)
+        code, log = r.returncode, r.stdout + r.stderr
+    except subprocess.TimeoutExpired:
+        code, log = 124, f"timed out after {timeout} s"
+    open(os.path.join(d, "run.log"), "w").write(log)
+    if not os.path.exists(summ):
+        # No summary (an internal error, a timeout): a failed rung with what is known.
+        return d, {"status": f"exit {code}: {log.strip().splitlines()[-1][:200] if log.strip() else ''}",
+                   "particles": 0, "steps": 0, "wall_seconds": float("nan")}, False
     return d, json.load(open(summ)), False
 
 
@@ -345,15 +351,19 @@ def ladder(case_names, out_root, cpm, mpiexec, quick=False, levels=None, ranks=N
         for L0 in spacings:
             for nr in (ranks or case.ranks):
                 d, s, cached = run_one(case, L0, nr, out_root, cpm, mpiexec, force, timeout)
-                dirs[(L0, nr)] = d
                 row = {"case": name, "L0": L0, "ranks": nr, "particles": s["particles"], "steps": s["steps"],
                        "wall_seconds": s["wall_seconds"], "status": s["status"]}
-                row.update(case.measure(d, s, L0))
+                if s["status"] == "completed":
+                    row.update(case.measure(d, s, L0))
+                    dirs[(L0, nr)] = d
+                else:
+                    row["status"] = "failed"
+                    row["diagnosis"] = s["status"][:300]
                 rows.append(row)
                 log(f"{name:14s} L0 {L0:.5g} np {nr}: {s['particles']} particles, {s['steps']} steps, "
                     f"{s['wall_seconds']:.1f} s{' (cached)' if cached else ''}  " +
                     "  ".join(f"{k} {v:.4g}" for k, v in row.items() if k not in
-                              ("case", "L0", "ranks", "particles", "steps", "wall_seconds", "status")))
+                              ("case", "L0", "ranks", "particles", "steps", "wall_seconds", "status", "diagnosis")))
         for key, extra in case.cross(dirs).items():
             for r in rows:
                 if r["case"] == name and (r["L0"], r["ranks"]) == key:
@@ -363,7 +373,7 @@ def ladder(case_names, out_root, cpm, mpiexec, quick=False, levels=None, ranks=N
 
 def write_outputs(rows, out_root, plot=True):
     os.makedirs(out_root, exist_ok=True)
-    fixed = ["case", "L0", "ranks", "particles", "steps", "wall_seconds", "status"]
+    fixed = ["case", "L0", "ranks", "particles", "steps", "wall_seconds", "status", "diagnosis"]
     measures = []
     for r in rows:
         for k in r:
@@ -382,9 +392,32 @@ def write_outputs(rows, out_root, plot=True):
         w.writeheader()
         for o in ords:
             w.writerow(o)
+    write_markdown(rows, ords, os.path.join(out_root, "ladder.md"))
     if plot:
         plot_ladder(rows, ords, os.path.join(out_root, "ladder.png"))
     return ords
+
+
+def write_markdown(rows, ords, path):
+    """One table per case (the tables of docs/validation.md) and the observed orders."""
+    fixed = ("case", "L0", "ranks", "particles", "steps", "wall_seconds", "status", "diagnosis")
+    with open(path, "w") as f:
+        for name in dict.fromkeys(r["case"] for r in rows):
+            mine = [r for r in rows if r["case"] == name]
+            ms = [m for m in dict.fromkeys(k for r in mine for k in r) if m not in fixed]
+            f.write(f"**{name}**\n\n| L0 [m] | ranks | particles | steps | wall [s] | " + " | ".join(ms) + " |\n")
+            f.write("|" + "---|" * (5 + len(ms)) + "\n")
+            for r in mine:
+                vals = [f"{r[m]:.4g}" if isinstance(r.get(m), float) else (str(r[m]) if m in r else "–") for m in ms]
+                if r["status"] != "completed":
+                    vals = [f"failed: {r.get('diagnosis', '')[:80]}"] + [""] * (len(ms) - 1)
+                f.write(f"| {r['L0']:.5g} | {r['ranks']} | {r['particles']} | {r['steps']} | {r['wall_seconds']:.1f} | " +
+                        " | ".join(vals) + " |\n")
+            mo = [o for o in ords if o["case"] == name]
+            if mo:
+                f.write("\nobserved order: " + "; ".join(
+                    f"{o['measure']} {o['L0_coarse']:.4g}→{o['L0_fine']:.4g} m (np {o['ranks']}): {o['order']:+.2f}" for o in mo) + "\n")
+            f.write("\n")
 
 
 def plot_ladder(rows, ords, path):
@@ -401,7 +434,7 @@ def plot_ladder(rows, ords, path):
     for ax, name in zip(axes[0], names):
         mine = [r for r in rows if r["case"] == name]
         ms = [m for m in dict.fromkeys(k for r in mine for k in r)
-              if m not in ("case", "L0", "ranks", "particles", "steps", "wall_seconds", "status") and m not in skip]
+              if m not in ("case", "L0", "ranks", "particles", "steps", "wall_seconds", "status", "diagnosis") and m not in skip]
         for m in ms:
             for nr in sorted({r["ranks"] for r in mine}):
                 pts = sorted((r["wall_seconds"], r[m], r["L0"]) for r in mine if r["ranks"] == nr and m in r

@@ -55,10 +55,9 @@ class Case:
     def text(self, short):
         s = open(os.path.join(ROOT, self.yaml)).read()
         for pat, rep in self.edits + (self.short_edits if short else []):
-            s2 = re.sub(pat, rep, s, count=1)
-            if s2 == s:
+            s, n = re.subn(pat, rep, s, count=1)
+            if n != 1:
                 raise RuntimeError(f"{self.name}: edit {pat!r} matched nothing in {self.yaml}")
-            s = s2
         return s
 
 
@@ -108,6 +107,11 @@ CASES = [
          note="H/h = 0.7 over the breakwater, L0 = 0.01 m"),
 ]
 BY_NAME = {c.name: c for c in CASES}
+# The cases the method passes today (the ctest case_stability); the others are open problems
+# (case_stability_open, slow label; docs/stability.md): a perturbed start blows up at the
+# surface, and a breaking wave gains energy through volume drift.
+OPEN = ["perturbed_0.2", "perturbed_0.3", "steep_solitary_0.6", "steep_solitary_0.7"]
+PASSING = [c.name for c in CASES if c.name not in OPEN]
 
 
 def env():
@@ -221,8 +225,34 @@ def suite(names, out_root, cpm, mpiexec, short=False, timeout=3600, log=print):
     return rows
 
 
+def merge_previous(rows, out_root):
+    """Rows of cases not run this time, from the stability.csv already in out_root (so that
+    --cases can redo some cases of a table); in the suite's case order."""
+    path = os.path.join(out_root, "stability.csv")
+    if not os.path.exists(path):
+        return rows
+    done = {r["case"] for r in rows}
+    old = {}
+    with open(path) as f:
+        for r in csv.DictReader(f):
+            if r["case"] in done or r["case"] not in BY_NAME:
+                continue
+            for k in FIELDS:
+                v = r.get(k, "")
+                try:
+                    r[k] = int(v) if k in ("exit", "steps", "particles", "wall_crossings", "wls_fallbacks", "ksp_failures",
+                                           "dt_reductions", "viscous_warning", "nan") else float(v)
+                except ValueError:
+                    r[k] = v
+            old[r["case"]] = r
+    allrows = {r["case"]: r for r in rows}
+    allrows.update(old)
+    return [allrows[c.name] for c in CASES if c.name in allrows]
+
+
 def write(rows, out_root):
     os.makedirs(out_root, exist_ok=True)
+    rows = merge_previous(rows, out_root)
     with open(os.path.join(out_root, "stability.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=FIELDS, extrasaction="ignore")
         w.writeheader()

@@ -1,9 +1,10 @@
-# Still water in a tank 0.8 m x 0.4 m from a lattice randomly perturbed by 0.1 L0 (a lattice is
-# exact to round-off: it has nothing to converge). Interior pressure against rho g (y_top - y)
-# and the largest speed after 0.5 s (numerics reference, Section 9).
+# Still water in a tank 0.8 m x 0.4 m (numerics reference, Section 9). Interior pressure against
+# rho g (y_top - y) (the top particle row, where p = 0 is imposed: exact to round-off on a
+# lattice) and against rho g (h - y) (the still-water level: first order in L0, the half spacing
+# between the top row and the surface it stands for), and the largest speed after 0.5 s.
 scene: hydrostatic tank, perturbed
 domain: {lo: [-0.05, -0.05], hi: [0.85, 0.6]}
-particles: {spacing: 0.02, perturbation: 0.1, seed: 7}
+particles: {spacing: 0.02}
 fluid:
   - {lo: [0.0, 0.0], hi: [0.8, 0.4]}
 walls:

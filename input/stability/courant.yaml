@@ -2,7 +2,7 @@
 # a/20, dt_max 2e-3 s so that the Courant condition sets the step; a failed step is retried
 # with half the step (time.retries) and counted (dt_reductions).
 scene: dam break, Courant study
-domain: {lo: [-0.01, -0.01], hi: [0.33, 0.4]}
+domain: {lo: [-0.01, -0.01], hi: [0.33, 0.8]}   # the jet runs up the far wall to 0.4 m and more
 particles: {spacing: 0.0028575}
 fluid:
   - {lo: [0.0, 0.0], hi: [0.05715, 0.1143]}

@@ -2,7 +2,7 @@
 # at a/20 in a tank 0.32 m long; the surge reaches the right wall at t = 0.16 s and runs up it.
 # Pressure probes on the wall (half a spacing in front of it) give the impact peak and its time.
 scene: dam break, wall impact
-domain: {lo: [-0.01, -0.01], hi: [0.33, 0.4]}
+domain: {lo: [-0.01, -0.01], hi: [0.33, 0.8]}   # the jet runs up the far wall to 0.4 m and more
 particles: {spacing: 0.0028575}        # a / 20
 fluid:
   - {lo: [0.0, 0.0], hi: [0.05715, 0.1143]}

@@ -3,7 +3,7 @@
 # Coordinates as in the paper: x = 0 at the breakwater's seaward face, paddle home at x = -2.5 m,
 # end wall at x = 4.0 m (flume length 6.5 m); y = 0 on the bed.
 scene: Ren et al. 2019 Table 2 case 3 (a = 0.02 m, b = 0.12 m), coarse
-domain: {lo: [-2.55, -0.05], hi: [4.05, 0.45]}
+domain: {lo: [-2.55, -0.05], hi: [4.05, 0.6]}   # room for the run-up on the end wall
 particles: {spacing: 0.005}
 fluid:
   - {lo: [-2.5, 0.0], hi: [4.0, 0.14]}

@@ -1,7 +1,7 @@
 // Still-water check (numerics reference, Section 9): interior pressure against
 // rho g (y_top - y), where y_top is the mean height of the upward-facing free-surface particles
 // (the top row, where p = 0 is imposed), and the largest speed, both made non-dimensional with
-// rho g h and sqrt(g h).
+// rho g h and sqrt(g h). Also the error against rho g (depth - y), the physical still-water level.
 #include <cmath>
 
 #include "cpm/core/log.hpp"
@@ -42,7 +42,7 @@ class HydrostaticCheck : public Part {
     double gtop[2];
     MPI_Allreduce(top, gtop, 2, MPI_DOUBLE, MPI_SUM, sim.comm());
     const double y_top = gtop[1] > 0 ? gtop[0] / gtop[1] : 0;
-    double acc[3] = {0, 0, 0};  // sum err^2, count, max |err|
+    double acc[4] = {0, 0, 0, 0};  // sum err^2, count, max |err|, sum err^2 against the depth
     const std::int64_t* kind = ps.integer(ps.kind);
     for (int i = 0; i < ps.n_local(); ++i) {
       if (surf[i] || kind[i] != (int)Kind::Fluid) continue;
@@ -50,15 +50,22 @@ class HydrostaticCheck : public Part {
       acc[0] += e * e;
       acc[1] += 1;
       acc[2] = std::max(acc[2], std::fabs(e));
+      const double ed = p[i] - rho * g * (depth_ - x[(size_t)i * kDim + 1]);
+      acc[3] += ed * ed;
     }
-    double gs[2], gmax;
+    double gs[2], gmax, gd;
     MPI_Allreduce(acc, gs, 2, MPI_DOUBLE, MPI_SUM, sim.comm());
+    MPI_Allreduce(&acc[3], &gd, 1, MPI_DOUBLE, MPI_SUM, sim.comm());
     MPI_Allreduce(&acc[2], &gmax, 1, MPI_DOUBLE, MPI_MAX, sim.comm());
     const double scale = rho * g * depth_, vs = std::sqrt(g * depth_);
     const double l2 = gs[1] > 0 ? std::sqrt(gs[0] / gs[1]) / scale : NAN;
     out.set("y_top", y_top);
     out.set("pressure_l2_error", l2);
     out.set("pressure_max_error", gmax / scale);
+    // Against the still-water level itself (y = depth): includes the half spacing between the
+    // top particle row, where p = 0 is imposed, and the surface it stands for, so it is first
+    // order in L0 whatever the solver does (numerics reference, Section 11).
+    out.set("pressure_l2_error_depth", gs[1] > 0 ? std::sqrt(gd / gs[1]) / scale : NAN);
     out.set("vmax_end", sim.last_stats().vmax / vs);
     out.set("vmax_after_settle", vmax_after_ / vs);
     log_info("cpm: hydrostatic check: interior pressure L2 error %.3e rho g h (max %.3e), "

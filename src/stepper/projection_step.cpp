@@ -29,6 +29,7 @@ void Simulation::step() {
   const long step_start = step_;
   for (int attempt = 0;; ++attempt) {
     try {
+      last_attempt_ = attempt >= p_.retries;
       step_once();
       dt_limit_ = 0;
       return;
@@ -116,6 +117,11 @@ void Simulation::step_once() {
     MPI_Allreduce(loc, glob, 2, MPI_LONG, MPI_SUM, comm_);
     stats_.wall_crossings = glob[0];
     stats_.wall_pushes = glob[1];
+    // A particle that got through a wall in one step means the step was too long: with
+    // time.retries the step is redone at half the step (the last attempt keeps the push-back).
+    if (glob[0] > 0 && p_.retries > 0 && !last_attempt_) {
+      throw RunFailure(std::to_string(glob[0]) + " particle(s) crossed a wall");
+    }
     crossings_total_ += glob[0];
   }
   if (step_ + 1 == p_.inject_nan_step && ps_.n_local() > 0 && ps_.integer(ps_.gid)[0] >= 0) {

@@ -161,6 +161,7 @@ class Simulation {
   long dt_reductions_ = 0, first_step_ = 0, ksp_failures_ = 0;
   bool failed_ = false;
   Real dt_limit_ = 0;  // > 0: cap on the next step (a retry after a failure)
+  bool last_attempt_ = true;  // no retry left for the step in progress
   void step_once();
 
   std::vector<Real> pos_build_, pos_old_, vel_old_, pnd_, normal_, acc_, shift_;
