@@ -28,6 +28,9 @@ import re
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cpmio import mpi_env, read_csv  # noqa: E402
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 G = 9.81
 
@@ -35,19 +38,6 @@ G = 9.81
 # ---------------------------------------------------------------------------------------------
 # Reading outputs
 
-def read_csv(path):
-    """Columns of a cpm CSV (comment lines skipped) as {name: [float]}."""
-    with open(path) as f:
-        rows = [ln for ln in f if not ln.startswith("#")]
-    head = rows[0].strip().split(",")
-    cols = {h: [] for h in head}
-    for ln in rows[1:]:
-        parts = ln.strip().split(",")
-        if len(parts) != len(head):
-            continue
-        for h, v in zip(head, parts):
-            cols[h].append(float(v))
-    return cols
 
 
 def extrema(t, y):
@@ -271,10 +261,6 @@ CASES = {c.name: c for c in (Hydrostatic(), DamBreak(), StandingWave(), Solitary
 # ---------------------------------------------------------------------------------------------
 # Running
 
-def env():
-    e = dict(os.environ)
-    e.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
-    return e
 
 
 _stamps = {}
@@ -311,7 +297,7 @@ def run_one(case, L0, ranks, out_root, cpm, mpiexec, force, timeout):
     open(stamp, "w").write(binary_stamp(cpm) + "\n")
     cmd = [mpiexec, "--oversubscribe", "--bind-to", "none", "-n", str(ranks), cpm, inp, "--output", d]
     try:
-        r = subprocess.run(cmd, capture_output=True, text=True, env=env(), timeout=timeout)
+        r = subprocess.run(cmd, capture_output=True, text=True, env=mpi_env(), timeout=timeout)
         code, log = r.returncode, r.stdout + r.stderr
     except subprocess.TimeoutExpired:
         code, log = 124, f"timed out after {timeout} s"

@@ -25,22 +25,13 @@ import re
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cpmio import mpi_env, read_csv  # noqa: E402
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RHO, G = 1000.0, 9.81
 
 
-def read_csv(path):
-    with open(path) as f:
-        rows = [ln for ln in f if not ln.startswith("#")]
-    head = rows[0].strip().split(",")
-    cols = {h: [] for h in head}
-    for ln in rows[1:]:
-        parts = ln.strip().split(",")
-        if len(parts) != len(head):
-            continue
-        for h, v in zip(head, parts):
-            cols[h].append(float(v) if v not in ("", "nan") else float("nan"))
-    return cols
 
 
 class Case:
@@ -114,10 +105,6 @@ OPEN = ["perturbed_0.2", "perturbed_0.3", "steep_solitary_0.6", "steep_solitary_
 PASSING = [c.name for c in CASES if c.name not in OPEN]
 
 
-def env():
-    e = dict(os.environ)
-    e.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
-    return e
 
 
 def run_case(case, out_root, cpm, mpiexec, short, timeout):
@@ -127,7 +114,7 @@ def run_case(case, out_root, cpm, mpiexec, short, timeout):
     open(inp, "w").write(case.text(short))
     cmd = [mpiexec, "--oversubscribe", "--bind-to", "none", "-n", str(case.ranks), cpm, inp, "--output", d]
     try:
-        r = subprocess.run(cmd, capture_output=True, text=True, env=env(), timeout=timeout)
+        r = subprocess.run(cmd, capture_output=True, text=True, env=mpi_env(), timeout=timeout)
         code, log = r.returncode, r.stdout + r.stderr
     except subprocess.TimeoutExpired:
         code, log = 124, f"timed out after {timeout} s (a hang?)"

@@ -19,23 +19,23 @@ for word in ("viscosity", "shifting", "wavemaker", "structure"):
     t.check(all(word not in x for x in s["phase_names"] + s["fields"] + s["halo_fields"] + s["parts"]),
             f"nothing named '{word}' in parts, phases, fields or halo")
 
-text = open(os.path.join(t.ROOT, "input", "hydrostatic.yaml")).read().replace(
-    "parts:\n", "parts:\n  viscosity: {nu: 1.0e-6}\n  shifting: {beta: 0.02}\n")
-path = os.path.join(a.work, "with_parts.yaml")
-open(path, "w").write(text)
-out = os.path.join(a.work, "with_parts")
-t.run(a, path, 2, out, ["--max-steps", "3"])
-s = t.summary(out)
+
+
+def variant(name, old, new):
+    """The hydrostatic tank with one edit, 3 steps at 2 ranks; its summary."""
+    text = open(os.path.join(t.ROOT, "input", "hydrostatic.yaml")).read().replace(old, new)
+    path = os.path.join(a.work, name + ".yaml")
+    open(path, "w").write(text)
+    out = os.path.join(a.work, name)
+    t.run(a, path, 2, out, ["--max-steps", "3"])
+    return t.summary(out)
+
+
+s = variant("with_parts", "parts:\n", "parts:\n  viscosity: {nu: 1.0e-6}\n  shifting: {beta: 0.02}\n")
 t.check(s["parts"] == ["viscosity", "shifting", "hydrostatic_check", "diagnostics", "checkpoint"], f"parts built: {s['parts']}")
 t.check(s["phase_names"] == core_phases + ["viscosity", "shifting"], f"phases: {s['phase_names']}")
 
 # The divergence-only source needs no density-correction field.
-text = open(os.path.join(t.ROOT, "input", "hydrostatic.yaml")).read().replace(
-    "physics:", "cpm: {source: divergence}\nphysics:")
-path = os.path.join(a.work, "divergence.yaml")
-open(path, "w").write(text)
-out = os.path.join(a.work, "divergence")
-t.run(a, path, 2, out, ["--max-steps", "3"])
-s = t.summary(out)
+s = variant("divergence", "physics:", "cpm: {source: divergence}\nphysics:")
 t.check("pnd_correction" not in s["fields"] + s["halo_fields"], f"source: divergence: fields {s['fields']}")
 t.done()
