@@ -246,13 +246,18 @@ def write(rows, out_root):
         for r in rows:
             w.writerow(r)
     with open(os.path.join(out_root, "stability.md"), "w") as f:
-        f.write("| case | outcome | steps | p noise [ρgh] | vol. drift | E created [ρgh³] | E_k after start [ρgh³] | "
+        f.write("| case | outcome | checks | steps | p noise [ρgh] | vol. drift | E created [ρgh³] | E_k after start [ρgh³] | "
                 "d_min [L0] | through walls | WLS fallbacks | KSP failures | Δt reductions | case figures |\n")
-        f.write("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
+        f.write("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
         for r in rows:
             extra = "; ".join(x for x in (r.get("probe_peak", ""), r.get("crests", ""),
                                           "viscous-limit warning" if r["viscous_warning"] else "") if x)
-            f.write(f"| {r['case']} | {r['status']}{'' if r['checks'] == 'pass' else ' (' + r['checks'] + ')'} | {r['steps']} | "
+            outcome = r["status"]
+            if outcome.startswith("failed"):
+                outcome = f"failed near t = {float(r['end_time']):.2f} s: " + outcome.split(":", 1)[-1].split(" in step")[0].strip()
+            checks = r["checks"] if r["checks"] == "pass" else \
+                ("FAIL: stopped before its end" if r["status"] != "completed" else r["checks"])
+            f.write(f"| {r['case']} | {outcome} | {checks} | {r['steps']} | "
                     f"{r['pressure_noise']:.2e} | {100 * r['volume_drift']:.2f} % | {r['energy_created']:+.2e} | "
                     f"{r['ke_after_startup']:.1e} | {r['min_distance']:.3f} | {r['wall_crossings']} | {r['wls_fallbacks']} | "
                     f"{r['ksp_failures']} | {r['dt_reductions']} | {extra} |\n")
@@ -265,7 +270,12 @@ def main():
     p.add_argument("--cpm", default=os.path.join(ROOT, "build", "cpm"))
     p.add_argument("--mpiexec", default="mpiexec")
     p.add_argument("--short", action="store_true", help="the short versions of the ctest")
+    p.add_argument("--table-only", action="store_true", help="rewrite stability.md from OUT/stability.csv, run nothing")
     a = p.parse_args()
+    if a.table_only:
+        write([], a.out)
+        print(f"wrote {os.path.join(a.out, 'stability.md')}")
+        return
     names = [n for n in a.cases.split(",") if n]
     for n in names:
         if n not in BY_NAME:
