@@ -208,7 +208,7 @@ class StandingWave(Case):
 class Solitary(Case):
     name = "solitary"
     yaml = "input/ladder/solitary_flat.yaml"
-    levels = [0.01, 0.005, 0.0025]
+    levels = [0.02, 0.01, 0.005]       # --levels 4 adds 0.0025 m (48,000 particles)
     quick = [0.02, 0.01, 0.005]
     ranks = [2]
     h, H = 0.1, 0.02
