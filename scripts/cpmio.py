@@ -1,6 +1,7 @@
 """Shared helpers of the study scripts (error_ladder.py, stability_suite.py): reading cpm's CSV
 outputs and the environment Open MPI needs to run as root. Standard library only."""
 import os
+import subprocess
 
 
 def read_csv(path):
@@ -23,3 +24,35 @@ def mpi_env():
     e = dict(os.environ)
     e.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
     return e
+
+
+def study_args(parser, names, root, out):
+    """The options both study scripts share: --cases (checked against `names`), --out, --cpm,
+    --mpiexec. Returns a function that parses and returns (args, the chosen case names)."""
+    parser.add_argument("--cases", default=",".join(names), help="comma-separated: " + ", ".join(names))
+    parser.add_argument("--out", default=os.path.join(root, "results", out))
+    parser.add_argument("--cpm", default=os.path.join(root, "build", "cpm"))
+    parser.add_argument("--mpiexec", default="mpiexec")
+
+    def parse():
+        a = parser.parse_args()
+        chosen = [n for n in a.cases.split(",") if n]
+        for n in chosen:
+            if n not in names:
+                parser.error(f"--cases: unknown case '{n}'; allowed: {', '.join(names)}")
+        return a, chosen
+    return parse
+
+
+def run_cpm(mpiexec, ranks, cpm, inp, out, timeout):
+    """Runs `mpiexec -n RANKS cpm INP --output OUT`; returns (exit code, stdout + stderr), with
+    code 124 on a timeout (a hang); the log is also written to OUT/run.log."""
+    cmd = [mpiexec, "--oversubscribe", "--bind-to", "none", "-n", str(ranks), cpm, inp, "--output", out]
+    try:
+        r = subprocess.run(cmd, capture_output=True, text=True, env=mpi_env(), timeout=timeout)
+        code, log = r.returncode, r.stdout + r.stderr
+    except subprocess.TimeoutExpired:
+        code, log = 124, f"timed out after {timeout} s (a hang?)"
+    with open(os.path.join(out, "run.log"), "w") as f:
+        f.write(log)
+    return code, log

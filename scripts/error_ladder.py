@@ -25,11 +25,10 @@ import json
 import math
 import os
 import re
-import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from cpmio import mpi_env, read_csv  # noqa: E402
+from cpmio import read_csv, run_cpm, study_args  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 G = 9.81
@@ -295,13 +294,7 @@ def run_one(case, L0, ranks, out_root, cpm, mpiexec, force, timeout):
     if os.path.exists(summ):
         os.remove(summ)
     open(stamp, "w").write(binary_stamp(cpm) + "\n")
-    cmd = [mpiexec, "--oversubscribe", "--bind-to", "none", "-n", str(ranks), cpm, inp, "--output", d]
-    try:
-        r = subprocess.run(cmd, capture_output=True, text=True, env=mpi_env(), timeout=timeout)
-        code, log = r.returncode, r.stdout + r.stderr
-    except subprocess.TimeoutExpired:
-        code, log = 124, f"timed out after {timeout} s"
-    open(os.path.join(d, "run.log"), "w").write(log)
+    code, log = run_cpm(mpiexec, ranks, cpm, inp, d, timeout)
     if not os.path.exists(summ):
         # No summary (an internal error, a timeout): a failed rung with what is known.
         return d, {"status": f"exit {code}: {log.strip().splitlines()[-1][:200] if log.strip() else ''}",
@@ -442,20 +435,13 @@ def plot_ladder(rows, ords, path):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--cases", default=",".join(CASES), help="comma-separated: " + ", ".join(CASES))
-    p.add_argument("--out", default=os.path.join(ROOT, "results", "ladder"))
-    p.add_argument("--cpm", default=os.path.join(ROOT, "build", "cpm"))
-    p.add_argument("--mpiexec", default="mpiexec")
+    parse = study_args(p, list(CASES), ROOT, "ladder")
     p.add_argument("--quick", action="store_true", help="the small ladders of the ctest")
     p.add_argument("--levels", type=int, default=None, help="number of spacings (more halve further)")
     p.add_argument("--ranks", default=None, help="comma-separated rank counts (default: per case)")
     p.add_argument("--force", action="store_true", help="rerun runs already done")
     p.add_argument("--no-plot", action="store_true")
-    a = p.parse_args()
-    names = [c for c in a.cases.split(",") if c]
-    for n in names:
-        if n not in CASES:
-            p.error(f"--cases: unknown case '{n}'; allowed: {', '.join(CASES)}")
+    a, names = parse()
     ranks = [int(x) for x in a.ranks.split(",")] if a.ranks else None
     rows = ladder(names, a.out, a.cpm, a.mpiexec, a.quick, a.levels, ranks, a.force)
     ords = write_outputs(rows, a.out, not a.no_plot)

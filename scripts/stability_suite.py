@@ -22,11 +22,10 @@ import json
 import math
 import os
 import re
-import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from cpmio import mpi_env, read_csv  # noqa: E402
+from cpmio import read_csv, run_cpm, study_args  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RHO, G = 1000.0, 9.81
@@ -56,6 +55,12 @@ def end_time(pat):
     return (r"end:\s*[0-9.]+", f"end: {pat}")
 
 
+def family(stem, yaml, h, startup, key, values, short_end, note):
+    """Cases of one input that differ in one key: STEM_VALUE with `key: VALUE`."""
+    return [Case(f"{stem}_{v}", yaml, h, startup, edits=[(rf"{key}:\s*[0-9.]+", f"{key}: {v}")],
+                 short_edits=[end_time(short_end)], note=note.format(v)) for v in values]
+
+
 def still_checks(r):
     return [(r["ke_after_startup"] < 1e-6, f"kinetic energy after start-up {r['ke_after_startup']:.2e} rho g h^3 < 1e-6"),
             (r["volume_drift"] < 0.005, f"volume drift {100 * r['volume_drift']:.3f} % < 0.5 %")]
@@ -70,23 +75,12 @@ CASES = [
     Case("still_water", "input/stability/still_water.yaml", 0.4, 1.0,
          short_edits=[end_time("3.0")], checks=still_checks,
          note="lattice tank, 20,000 steps"),
-    Case("perturbed_0.2", "input/stability/perturbed.yaml", 0.4, 1.0,
-         edits=[(r"perturbation:\s*[0-9.]+", "perturbation: 0.2")], short_edits=[end_time("1.0")],
-         note="still water from a lattice perturbed by 0.2 L0"),
-    Case("perturbed_0.3", "input/stability/perturbed.yaml", 0.4, 1.0,
-         edits=[(r"perturbation:\s*[0-9.]+", "perturbation: 0.3")], short_edits=[end_time("1.0")],
-         note="still water from a lattice perturbed by 0.3 L0"),
+    *family("perturbed", "input/stability/perturbed.yaml", 0.4, 1.0, "perturbation", ("0.2", "0.3"), "1.0",
+            "still water from a lattice perturbed by {} L0"),
     Case("dambreak_wall", "input/stability/dambreak_wall.yaml", 0.1143, 0.0,
          short_edits=[end_time("0.25")], note="dam break striking the far wall, probes on it"),
-    Case("courant_0.25", "input/stability/courant.yaml", 0.1143, 0.0,
-         edits=[(r"courant:\s*[0-9.]+", "courant: 0.25")], short_edits=[end_time("0.2")],
-         note="dam break, Courant 0.25"),
-    Case("courant_0.5", "input/stability/courant.yaml", 0.1143, 0.0,
-         edits=[(r"courant:\s*[0-9.]+", "courant: 0.5")], short_edits=[end_time("0.2")],
-         note="dam break, Courant 0.5"),
-    Case("courant_1.0", "input/stability/courant.yaml", 0.1143, 0.0,
-         edits=[(r"courant:\s*[0-9.]+", "courant: 1.0")], short_edits=[end_time("0.2")],
-         note="dam break, Courant 1.0"),
+    *family("courant", "input/stability/courant.yaml", 0.1143, 0.0, "courant", ("0.25", "0.5", "1.0"), "0.2",
+            "dam break, Courant {}"),
     Case("stiff_viscous", "input/stability/stiff_viscous.yaml", 0.1143, 0.0,
          short_edits=[end_time("0.1")], note="nu = 0.02 m^2/s: the explicit viscous limit binds"),
     Case("splash", "input/stability/splash.yaml", 0.4, 0.0,
@@ -112,13 +106,7 @@ def run_case(case, out_root, cpm, mpiexec, short, timeout):
     os.makedirs(d, exist_ok=True)
     inp = os.path.join(d, "input.yaml")
     open(inp, "w").write(case.text(short))
-    cmd = [mpiexec, "--oversubscribe", "--bind-to", "none", "-n", str(case.ranks), cpm, inp, "--output", d]
-    try:
-        r = subprocess.run(cmd, capture_output=True, text=True, env=mpi_env(), timeout=timeout)
-        code, log = r.returncode, r.stdout + r.stderr
-    except subprocess.TimeoutExpired:
-        code, log = 124, f"timed out after {timeout} s (a hang?)"
-    open(os.path.join(d, "run.log"), "w").write(log)
+    code, log = run_cpm(mpiexec, case.ranks, cpm, inp, d, timeout)
     return d, code, log
 
 
@@ -265,21 +253,14 @@ def write(rows, out_root):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--cases", default=",".join(BY_NAME), help="comma-separated: " + ", ".join(BY_NAME))
-    p.add_argument("--out", default=os.path.join(ROOT, "results", "stability"))
-    p.add_argument("--cpm", default=os.path.join(ROOT, "build", "cpm"))
-    p.add_argument("--mpiexec", default="mpiexec")
+    parse = study_args(p, list(BY_NAME), ROOT, "stability")
     p.add_argument("--short", action="store_true", help="the short versions of the ctest")
     p.add_argument("--table-only", action="store_true", help="rewrite stability.md from OUT/stability.csv, run nothing")
-    a = p.parse_args()
+    a, names = parse()
     if a.table_only:
         write([], a.out)
         print(f"wrote {os.path.join(a.out, 'stability.md')}")
         return
-    names = [n for n in a.cases.split(",") if n]
-    for n in names:
-        if n not in BY_NAME:
-            p.error(f"--cases: unknown case '{n}'; allowed: {', '.join(BY_NAME)}")
     rows = suite(names, a.out, a.cpm, a.mpiexec, a.short)
     write(rows, a.out)
     print(f"wrote {os.path.join(a.out, 'stability.csv')} and stability.md")
