@@ -142,7 +142,9 @@ def measure(case, d, code, log):
         "particles": s.get("particles", 0),
         "wall_seconds": s.get("wall_seconds", float("nan")),
         "pressure_noise": max((c["pressure_noise"][i] for i in after), default=0.0) / (RHO * G * h),
-        "volume_drift": max((abs(c["pnd_drift"][i]) for i in after), default=0.0),
+        # the Voronoi density drift of the interior (the PND drift of older outputs is biased by disorder)
+        "volume_drift": max((abs(c["density_drift" if "density_drift" in c else "pnd_drift"][i]) for i in after),
+                            default=0.0),
         "energy_created": max((E[i] - E[0] - work_at(t[i]) for i in range(len(t))), default=0.0) / eref,
         "ke_after_startup": max((c["kinetic_energy"][i] for i in after), default=0.0) / eref,
         "work_in": (work_w[-1] / eref) if work_w else 0.0,

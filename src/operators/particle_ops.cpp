@@ -15,6 +15,46 @@ void compute_pnd(const NeighborList& nl, const Stencils& st, Real re, std::vecto
   }
 }
 
+void compute_voronoi_density(const NeighborList& nl, const Stencils& st, Real L0, Real re,
+                             std::vector<Real>& ratio) {
+  static_assert(kDim == 2, "Voronoi density implemented for 2D");
+  const int n = nl.n_local();
+  ratio.assign(n, 0.0);
+  const Real a0 = L0 * L0;
+  // Cell polygon (counter-clockwise), clipped by the half-plane x.d <= |d|^2 / 2 of each
+  // neighbour d = x_j - x_i (Sutherland-Hodgman). Two buffers, swapped per neighbour.
+  std::vector<Real> poly, next;
+  for (int i = 0; i < n; ++i) {
+    poly = {-re, -re, re, -re, re, re, -re, re};
+    for (int e = nl.offset[i]; e < nl.offset[i + 1] && !poly.empty(); ++e) {
+      if (!st.valid[e]) continue;
+      const Real dx = st.dx[(size_t)e * kDim], dy = st.dx[(size_t)e * kDim + 1];
+      const Real c = 0.5 * (dx * dx + dy * dy);
+      if (c <= 0) continue;
+      next.clear();
+      const size_t m = poly.size() / 2;
+      for (size_t k = 0; k < m; ++k) {
+        const Real ax = poly[2 * k], ay = poly[2 * k + 1];
+        const Real bx = poly[2 * ((k + 1) % m)], by = poly[2 * ((k + 1) % m) + 1];
+        const Real fa = ax * dx + ay * dy - c, fb = bx * dx + by * dy - c;
+        if (fa <= 0) { next.push_back(ax); next.push_back(ay); }
+        if ((fa < 0 && fb > 0) || (fa > 0 && fb < 0)) {
+          const Real s = fa / (fa - fb);
+          next.push_back(ax + s * (bx - ax));
+          next.push_back(ay + s * (by - ay));
+        }
+      }
+      poly.swap(next);
+    }
+    Real area = 0;
+    const size_t m = poly.size() / 2;
+    for (size_t k = 0; k < m; ++k)
+      area += poly[2 * k] * poly[2 * ((k + 1) % m) + 1] - poly[2 * ((k + 1) % m)] * poly[2 * k + 1];
+    area *= 0.5;
+    ratio[i] = area > 0 ? a0 / area : 0.0;
+  }
+}
+
 Real lattice_pnd(Real L0, Real re) {
   const int m = (int)std::ceil(re / L0) + 1;
   Real s = 0;

@@ -1,13 +1,15 @@
 // Run diagnostics, always on: diagnostics.csv every `output.diagnostics_interval` steps with
 // time, energies (per unit width in 2D), volume error, free-surface count and solver figures,
 // the smallest particle distance, the signed PND drift of the interior, the step reductions, the
-// failed pressure solves and the pressure noise [Pa] (RMS over the interior, see pressure_noise).
+// failed pressure solves, the pressure noise [Pa] (RMS over the interior, see pressure_noise)
+// and the signed Voronoi density drift of the interior.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
 #include "cpm/core/series_file.hpp"
+#include "cpm/operators/particle_ops.hpp"
 
 #include "cpm/scene/parts.hpp"
 #include "cpm/stepper/simulation.hpp"
@@ -24,7 +26,7 @@ class Diagnostics : public Part {
     if (rank_ == 0)
       f_.open(path_, "time,step,dt,kinetic_energy,potential_energy,volume_error,n_surface,"
                      "ksp_iterations,ksp_residual,vmax,wls_fallbacks,wall_crossings,min_distance,pnd_drift,"
-                     "dt_reductions,ksp_failures,pressure_noise\n", sim.restart_time());
+                     "dt_reductions,ksp_failures,pressure_noise,density_drift\n", sim.restart_time());
     return kPostStep;
   }
   void post_step(Simulation& sim) override {
@@ -52,9 +54,14 @@ class Diagnostics : public Part {
     const Stencils& st = sim.stencils();
     const auto& surf = sim.surface();
     const auto& pnd = sim.pnd();
-    double rmin = std::numeric_limits<double>::infinity(), drift[2] = {0, 0};
+    double rmin = std::numeric_limits<double>::infinity(), drift[4] = {0, 0, 0, 0};
     const int nn = std::min<int>(ps.n_local(), nl.n_local());
-    if (st.r.size() == (size_t)nl.n_entries() && surf.size() >= (size_t)nn && pnd.size() >= (size_t)nn)
+    // The Voronoi density (deformation-exact, unbiased by disorder): its signed mean drift over
+    // the same particles is the volume drift of the interior.
+    std::vector<Real> vor;
+    const bool have = st.r.size() == (size_t)nl.n_entries() && surf.size() >= (size_t)nn && pnd.size() >= (size_t)nn;
+    if (have) compute_voronoi_density(nl, st, sim.params().L0, sim.params().re, vor);
+    if (have)
       for (int i = 0; i < nn; ++i) {
         if (kind[i] != (int)Kind::Fluid) continue;
         for (int e2 = nl.offset[i]; e2 < nl.offset[i + 1]; ++e2)
@@ -62,23 +69,24 @@ class Diagnostics : public Part {
         if (!surf[i]) {
           drift[0] += pnd[i] / sim.n0() - 1;
           drift[1] += 1;
+          drift[2] += vor[i] > 0 ? 1 - 1 / vor[i] : 0.0;  // 1 - A/A0
         }
       }
     double noise[2] = {0, 0}, gnoise[2];
     if (st.r.size() == (size_t)nl.n_entries() && surf.size() >= (size_t)nn)
       pressure_noise(sim, nn, noise);
     MPI_Reduce(noise, gnoise, 2, MPI_DOUBLE, MPI_SUM, 0, sim.comm());
-    double ge[2], grmin, gdrift[2];
+    double ge[2], grmin, gdrift[4];
     MPI_Reduce(e, ge, 2, MPI_DOUBLE, MPI_SUM, 0, sim.comm());
     MPI_Reduce(&rmin, &grmin, 1, MPI_DOUBLE, MPI_MIN, 0, sim.comm());
-    MPI_Reduce(drift, gdrift, 2, MPI_DOUBLE, MPI_SUM, 0, sim.comm());
+    MPI_Reduce(drift, gdrift, 4, MPI_DOUBLE, MPI_SUM, 0, sim.comm());
     if (rank_ != 0 || !f_) return;
     const StepStats& s = sim.last_stats();
-    std::fprintf(f_.get(), "%.9g,%ld,%.6g,%.9g,%.9g,%.6g,%ld,%d,%.4g,%.6g,%ld,%ld,%.4g,%.4g,%ld,%ld,%.6g\n", sim.time(),
+    std::fprintf(f_.get(), "%.9g,%ld,%.6g,%.9g,%.9g,%.6g,%ld,%d,%.4g,%.6g,%ld,%ld,%.4g,%.4g,%ld,%ld,%.6g,%.4g\n", sim.time(),
                  sim.step_count(), sim.dt(), ge[0], ge[1], s.volume_error, s.n_surface, s.solve.iterations,
                  s.solve.residual, s.vmax, s.n_fallback, s.wall_crossings, grmin / sim.params().L0,
                  gdrift[1] > 0 ? gdrift[0] / gdrift[1] : 0.0, sim.dt_reductions(), sim.ksp_failures(),
-                 gnoise[1] > 0 ? std::sqrt(gnoise[0] / gnoise[1]) : 0.0);
+                 gnoise[1] > 0 ? std::sqrt(gnoise[0] / gnoise[1]) : 0.0, gdrift[1] > 0 ? gdrift[2] / gdrift[1] : 0.0);
     f_.flush();
   }
 

@@ -100,8 +100,13 @@ StepParams read_params(Config& cfg, Real L0) {
   std::string src = nc.get_string("source", "mixed", {"mixed", "divergence", "pnd"});
   p.source = src == "mixed" ? StepParams::Source::Mixed
                             : src == "pnd" ? StepParams::Source::Pnd : StepParams::Source::Divergence;
-  p.gamma = nc.get_double("gamma", 0.01, 0.0, 1.0);
-  p.pnd_source_near_surface = nc.get_bool("pnd_source_near_surface", false);
+  p.gamma = nc.get_double("gamma", 0.05, 0.0, 1.0);
+  p.density_measure = nc.get_string("density_measure", "voronoi", {"voronoi", "pnd"}) == "voronoi"
+                          ? StepParams::DensityMeasure::Voronoi : StepParams::DensityMeasure::Pnd;
+  // The Voronoi cell of a particle beside the surface is bounded by the surface particles, so it
+  // is a fair density there; its PND is not (truncated kernel).
+  p.pnd_source_near_surface =
+      nc.get_bool("pnd_source_near_surface", p.density_measure == StepParams::DensityMeasure::Voronoi);
   p.pnd_term = nc.get_string("pnd_term", "position", {"position", "pressure"}) == "position"
                    ? StepParams::PndTerm::Position : StepParams::PndTerm::Pressure;
   p.clamp_negative_pressure = nc.get_bool("clamp_negative_pressure", true);

@@ -145,6 +145,18 @@ void Simulation::evaluate_at_current_positions() {
   }
   ScopedPhase ph(ph_fs_);
   compute_pnd(nl_, st_, p_.re, pnd_);
+  // The density deficit (rho0 - rho*) / rho0 of the density term: 1 - n/n0 by the PND, or
+  // A/A0 - 1 by the Voronoi cell (linear in the area, so its mean over the particles is the
+  // volume change exactly, with no bias from the spread of the cell areas).
+  if (p_.source != StepParams::Source::Divergence) {
+    if (p_.density_measure == StepParams::DensityMeasure::Voronoi) {
+      compute_voronoi_density(nl_, st_, p_.L0, p_.re, dens_);
+      for (Real& r : dens_) r = r > 0 ? 1 / r - 1 : 0.0;
+    } else {
+      dens_.resize(pnd_.size());
+      for (size_t i = 0; i < pnd_.size(); ++i) dens_[i] = 1 - pnd_[i] / n0_;
+    }
+  }
   detect_free_surface(nl_, st_, p_.arc_radius, surface_, normal_);
   std::int64_t* sf = ps_.integer(h_surface);
   const std::int64_t* kind = ps_.integer(ps_.kind);
@@ -240,7 +252,7 @@ void Simulation::solve_pressure() {
       // the surface, n < n0 is the truncated neighbourhood, and "restoring" it pumps energy into
       // a moving surface (a solitary wave grew by 23 % over 10 h at h/L0 = 10; docs/stability.md).
       const bool pnd_here = !near_surface || p_.pnd_source_near_surface;
-      const Real dn = (n0_ - pnd_[i]) / n0_;
+      const Real dn = pnd_w != 0 ? dens_[i] : 0.0;
       const Real pnd_b = pnd_here ? pnd_w * dn : 0.0;
       if (h_qcorr >= 0)
         rhs_q_[kk] = -pnd_b;

@@ -117,3 +117,66 @@ TEST(AngularGap, LatticeInteriorSurfaceAndPushedParticle) {
   EXPECT_GT(max_angular_gap(nl, st, 0, re, mid), M_PI / 2);
   EXPECT_GT(mid[1], 0.7);
 }
+
+// Voronoi density: exactly 1 inside a lattice and on its mirrored bed row; exactly 1/det F for
+// an affine map F of the lattice (where the PND of the MPS kernel moves by percents: a 20 %
+// stretch shifts it by 5.5 %); on a lattice perturbed by 0.3 L0 the cells of a block tile it,
+// so the mean cell area of the interior equals L0^2 within the edge effect.
+static std::vector<Real> voronoi_of(const ParticleStore& ps, const MirrorPlanes& planes, double L0,
+                                    std::vector<Real>* pnd = nullptr) {
+  const double re = 2.1 * L0;
+  NeighborList nl;
+  Stencils st;
+  geometry(ps, planes, CellGrid(Vec{-0.1, -0.1}, Vec{0.4, 0.3}, re), re, nl, st);
+  std::vector<Real> ratio;
+  compute_voronoi_density(nl, st, L0, re, ratio);
+  if (pnd) compute_pnd(nl, st, re, *pnd);
+  return ratio;
+}
+
+TEST(VoronoiDensity, LatticeAffineMapsAndDisorder) {
+  const int nx = 20, ny = 12;
+  const double L0 = 0.01;
+  {
+    ParticleStore ps;
+    test::fill_lattice(ps, nx, ny, L0, 0.0);
+    MirrorPlanes planes;
+    planes.add({Vec{0, 0}, Vec{0, 1}});
+    const auto r = voronoi_of(ps, planes, L0);
+    for (int j = 0; j < ny - 1; ++j)
+      for (int i = 1; i < nx - 1; ++i) EXPECT_NEAR(r[j * nx + i], 1.0, 1e-12) << i << "," << j;
+  }
+  // Stretch 1.2 vertically, compress 1/1.2 horizontally (area kept), then a shear with an area
+  // change: det F = 1.1 * 0.95.
+  const double F[2][2][2] = {{{1 / 1.2, 0}, {0, 1.2}}, {{1.1, 0.15}, {0, 0.95}}};
+  for (const auto& f : F) {
+    ParticleStore ps;
+    test::fill_lattice(ps, nx, ny, L0, 0.0);
+    for (int k = 0; k < nx * ny; ++k) {
+      Real* x = &ps.real(ps.pos)[2 * k];
+      const Real a = x[0], b = x[1];
+      x[0] = f[0][0] * a + f[0][1] * b;
+      x[1] = f[1][0] * a + f[1][1] * b;
+    }
+    std::vector<Real> pnd;
+    const auto r = voronoi_of(ps, MirrorPlanes{}, L0, &pnd);
+    const double det = f[0][0] * f[1][1] - f[0][1] * f[1][0];
+    for (int j = 3; j < ny - 3; ++j)
+      for (int i = 3; i < nx - 3; ++i) EXPECT_NEAR(r[j * nx + i], 1.0 / det, 1e-12) << i << "," << j;
+    if (det == 1.0) EXPECT_GT(std::fabs(pnd[6 * nx + 10] / lattice_pnd(L0, 2.1 * L0) - 1), 0.03);
+  }
+  {
+    ParticleStore ps;
+    test::fill_lattice(ps, 40, 30, L0, 0.3, 5);
+    const auto r = voronoi_of(ps, MirrorPlanes{}, L0);
+    double area = 0;
+    int m = 0;
+    for (int j = 3; j < 27; ++j)
+      for (int i = 3; i < 37; ++i) {
+        ASSERT_GT(r[j * 40 + i], 0.3);
+        area += 1.0 / r[j * 40 + i];
+        ++m;
+      }
+    EXPECT_NEAR(area / m, 1.0, 0.01);
+  }
+}

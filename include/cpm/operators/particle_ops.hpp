@@ -11,6 +11,15 @@ void compute_pnd(const NeighborList& nl, const Stencils& st, Real re, std::vecto
 // The interior value on an ideal square (cubic) lattice of spacing L0: the reference n0.
 Real lattice_pnd(Real L0, Real re);
 
+// Density from particle positions by the Voronoi cell: ratio_i = rho_i / rho0 = L0^2 / A_i with
+// A_i the area of i's Voronoi cell among its neighbours within r_e (mirrors and fixed particles
+// count), clipped to the square |x - x_i| <= r_e. Unlike the PND, it is exact for any affine
+// deformation of a lattice and the cells of a disordered set tile the plane, so disorder biases
+// it by nothing on average. Meaningful for particles whose neighbourhood is full (not at the
+// free surface). 2D. Not collective.
+void compute_voronoi_density(const NeighborList& nl, const Stencils& st, Real L0, Real re,
+                             std::vector<Real>& ratio);
+
 // Arc method (Dilts 2000; numerics reference, Section 4). Particle i is on the free surface if
 // part of its circle of radius s is covered by no neighbour's circle (mirrors count).
 // surface[i] = 1/0; normal gets the unit vector through the middle of the largest open arc

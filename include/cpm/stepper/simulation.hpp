@@ -27,7 +27,7 @@ struct StepParams {
   Real surface_max_gap = 0;    // also surface where the neighbours leave an angular gap above this [rad] (0: off; input default 90 deg)
   WlsOptions wls;
   enum class Source { Pnd, Divergence, Mixed } source = Source::Mixed;
-  Real gamma = 0.01;        // weight of the PND term in the mixed source
+  Real gamma = 0.05;        // weight of the density term in the mixed source
   // Where the PND term acts: Position (default) solves it as a second right-hand side q of the
   // same matrix and moves the particles by -dt^2 grad q / rho without touching their velocity;
   // Pressure adds it to the pressure source (the classical mixed source), so it also kicks the
@@ -36,6 +36,9 @@ struct StepParams {
   // Apply the PND term also to interior particles with a free-surface neighbour (whose PND is
   // short of n0 because the surface truncates their neighbourhood, not because they are sparse).
   bool pnd_source_near_surface = false;
+  // The density measure of the density term (and of the pure PND source): the PND n/n0 with
+  // the MPS kernel (the paper's), or the Voronoi cell L0^2/A (deformation-exact, unbiased).
+  enum class DensityMeasure { Pnd, Voronoi } density_measure = DensityMeasure::Voronoi;
   bool clamp_negative_pressure = true;
   bool first_order_surface_gradient = true;
   Real wall_min_distance = 0;  // [m]
@@ -164,6 +167,7 @@ class Simulation {
   bool last_attempt_ = true;  // no retry left for the step in progress
   void step_once();
 
+  std::vector<Real> dens_;  // density deficit (rho0 - rho*) / rho0 per owned particle (density term)
   std::vector<Real> pos_build_, pos_old_, vel_old_, pnd_, normal_, acc_, shift_;
   std::vector<Real> wall_disp_build_;
   std::vector<char> surface_;
