@@ -29,7 +29,7 @@ parts:
       - {name: E1, x: -0.657}
       - {name: E2, x: 0.010}
       - {name: E3, x: 0.357}
-    transmission: {incident: E1, transmitted: E3, reflection_window: [0.4, 2.0]}
+    transmission: {incident: E1, transmitted: E3, reflection_window: [0.6, 1.6]}
   sections:
     interval: 0.02
     lines:

@@ -211,7 +211,9 @@ class Solitary(Case):
     quick = [0.02, 0.01, 0.005]
     ranks = [2]
     h, H = 0.1, 0.02
-    expect = {}
+    # observed 0.91 (crest) and 0.88 (shape) between 10 and 5 mm with the Voronoi density term;
+    # with the PND term both diverged (docs/validation.md)
+    expect = {"crest": 0.5, "shape": 0.5}
 
     def measure(self, out, s, L0):
         cr = s["results"]["gauges"]["crests"]

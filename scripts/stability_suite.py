@@ -122,6 +122,8 @@ def measure(case, d, code, log):
     if os.path.exists(wm):
         w = read_csv(wm)
         work_t, work_w = w["time"], w["work"]
+        if "push_work" in w:  # the paddle's push-back energy belongs to the work put in
+            work_w = [a + b for a, b in zip(w["work"], w["push_work"])]
 
     def work_at(x):
         if not work_t or x <= work_t[0]:

@@ -21,7 +21,6 @@ cpm_case(case_order_hydrostatic cases/check_convergence.py --case hydrostatic)
 cpm_case(case_order_dambreak cases/check_convergence.py --case dambreak)
 cpm_case(case_order_standing_wave cases/check_convergence.py --case standing_wave)
 cpm_case(case_order_solitary cases/check_convergence.py --case solitary)
-set_tests_properties(case_order_solitary PROPERTIES LABELS "case;slow")
 # Stability suite (issue 5), the short versions of scripts/stability_suite.py.
 cpm_case(case_stability cases/check_stability.py)
 cpm_case(case_stability_open cases/check_stability.py --cases perturbed_0.2,perturbed_0.3,steep_solitary_0.6,steep_solitary_0.7)

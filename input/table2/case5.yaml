@@ -29,5 +29,5 @@ parts:
       - {name: E1, x: -0.657}
       - {name: E2, x: 0.010}
       - {name: E3, x: 0.357}
-    transmission: {incident: E1, transmitted: E3, reflection_window: [0.4, 2.0]}
+    transmission: {incident: E1, transmitted: E3, reflection_window: [0.6, 1.6]}
 output: {log_interval: 250, diagnostics_interval: 20}

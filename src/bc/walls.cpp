@@ -69,7 +69,8 @@ Real Walls::image_pressure_offset(ImageMask mask, const Real* x, Real rho, const
   return off;
 }
 
-int Walls::enforce(int n, Real* x, Real* v, Real min_dist, long& pushes) const {
+int Walls::enforce(int n, Real* x, Real* v, Real min_dist, long& pushes, double* energy, Real m,
+                   const Vec* g) const {
   int crossed = 0;
   for (int i = 0; i < n; ++i) {
     Real* xi = &x[(size_t)i * kDim];
@@ -80,11 +81,20 @@ int Walls::enforce(int n, Real* x, Real* v, Real min_dist, long& pushes) const {
       if (dist < 0) ++crossed;
       ++pushes;
       const Vec& nrm = planes_.plane(w).normal;
+      Real e0 = 0;
+      if (energy) {
+        for (int d = 0; d < kDim; ++d) e0 += 0.5 * m * vi[d] * vi[d] - m * (*g)[d] * xi[d];
+      }
       for (int d = 0; d < kDim; ++d) xi[d] += (min_dist - dist) * nrm[d];
       Real un = 0;
       for (int d = 0; d < kDim; ++d) un += vi[d] * nrm[d];
       if (un < vel_[w])
         for (int d = 0; d < kDim; ++d) vi[d] += (vel_[w] - un) * nrm[d];
+      if (energy) {
+        Real e1 = 0;
+        for (int d = 0; d < kDim; ++d) e1 += 0.5 * m * vi[d] * vi[d] - m * (*g)[d] * xi[d];
+        energy[w] += e1 - e0;
+      }
     }
   }
   return crossed;

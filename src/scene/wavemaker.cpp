@@ -4,8 +4,10 @@
 // It also measures what it puts in: the pressure force on the paddle per unit width,
 // F = int p dy over the wetted face (p by WLS at points half a spacing in front of the face,
 // every L0/2 up the face; dry points count 0), and the work W = int F U dt (trapezoidal rule on
-// the samples), written to wavemaker.csv and to summary.json (results.wavemaker). The energy
-// budget of the run is then E(t) - E(0) = W(t) - losses.
+// the samples), written to wavemaker.csv and to summary.json (results.wavemaker). The paddle
+// also gives energy to the particles it pushes back to cpm.wall_min_distance (their kinetic
+// plus potential energy change, every step): push_work. The energy budget of the run is then
+// E(t) - E(0) = W(t) + push_work(t) - losses.
 #include <cmath>
 #include <cstdio>
 
@@ -45,15 +47,18 @@ class Wavemaker : public Part {
     phase_ = register_phase("wavemaker");
     MPI_Comm_rank(sim.comm(), &rank_);
     if (rank_ == 0)
-      f_.open(path_, "# paddle: displacement [m] and velocity [m/s] along its normal, pressure force [N/m] and work [J/m]\n"
-                     "time,displacement,velocity,force,work\n", sim.restart_time());
+      f_.open(path_, "# paddle: displacement [m] and velocity [m/s] along its normal, pressure force [N/m], its work [J/m] and the push-back energy [J/m]\n"
+                     "time,displacement,velocity,force,work,push_work\n", sim.restart_time());
     log_info("cpm: wavemaker on wall '%s': Goring solitary wave (%s profile) h = %g m, H = %g m: stroke %.4f m, "
              "duration %.4f s from t = %g s, celerity %.4f m/s",
              wall_.c_str(), profile_ == "rayleigh" ? "Rayleigh" : "KdV", h_, H_, paddle_->stroke(),
              paddle_->duration(), t0_, paddle_->celerity());
     return kPostStep;
   }
-  void save_state(Simulation&, PartState& s) const override { s["work"] = {work_, last_t_, last_power_, next_}; }
+  void save_state(Simulation&, PartState& s) const override {
+    s["work"] = {work_, last_t_, last_power_, next_};
+    s["push_work"] = {push_work_};
+  }
   void restore_state(Simulation&, const PartState& s) override {
     auto it = s.find("work");
     if (it == s.end() || it->second.size() != 4) return;
@@ -61,10 +66,13 @@ class Wavemaker : public Part {
     last_t_ = it->second[1];
     last_power_ = it->second[2];
     next_ = it->second[3];
+    auto pw = s.find("push_work");
+    if (pw != s.end() && pw->second.size() == 1) push_work_ = pw->second[0];
   }
   void post_step(Simulation& sim) override {
     Real disp, vel, acc;
     paddle_->state(sim.time(), disp, vel, acc);
+    push_work_ += sim.last_wall_push_energy(wall_index_);
     if (sim.time() + 1e-12 < next_) return;
     next_ = interval_ > 0 ? interval_ * (std::floor(sim.time() / interval_ + 1e-9) + 1) : sim.time();
     ScopedPhase ph(phase_);
@@ -75,12 +83,13 @@ class Wavemaker : public Part {
     last_power_ = P;
     peak_force_ = std::max(peak_force_, (double)F);
     if (rank_ == 0 && f_) {
-      std::fprintf(f_.get(), "%.9f,%.6e,%.6e,%.6e,%.6e\n", sim.time(), disp, vel, F, work_);
+      std::fprintf(f_.get(), "%.9f,%.6e,%.6e,%.6e,%.6e,%.6e\n", sim.time(), disp, vel, F, work_, push_work_);
       f_.flush();
     }
   }
   void finish(Simulation&, Json& out) override {
     out.set("work", work_);
+    out.set("push_work", push_work_);
     out.set("peak_force", peak_force_);
     out.set("depth", h_);
     out.set("height", H_);
@@ -119,7 +128,7 @@ class Wavemaker : public Part {
   std::string path_;
   int wall_index_ = -1, rank_ = 0;
   Real interval_ = 0.002;
-  double next_ = 0, work_ = 0, last_t_ = -1, last_power_ = 0, peak_force_ = 0;
+  double next_ = 0, work_ = 0, last_t_ = -1, last_power_ = 0, peak_force_ = 0, push_work_ = 0;
   SeriesFile f_;
   PointSampler sampler_;
   PhaseId phase_ = 0;

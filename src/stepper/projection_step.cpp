@@ -112,7 +112,9 @@ void Simulation::step_once() {
   for (auto* part : hook_post_pos_) part->post_position(*this);
   {
     long pushes = 0;
-    int crossed = walls_.enforce(n, ps_.real(ps_.pos), ps_.real(ps_.vel), p_.wall_min_distance, pushes);
+    wall_energy_step_.assign(walls_.size(), 0.0);
+    int crossed = walls_.enforce(n, ps_.real(ps_.pos), ps_.real(ps_.vel), p_.wall_min_distance, pushes,
+                                 wall_energy_step_.data(), p_.rho * std::pow(p_.L0, kDim), &p_.gravity);
     long loc[2] = {crossed, pushes}, glob[2];
     MPI_Allreduce(loc, glob, 2, MPI_LONG, MPI_SUM, comm_);
     stats_.wall_crossings = glob[0];

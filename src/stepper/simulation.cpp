@@ -41,6 +41,12 @@ std::vector<std::string> Simulation::part_names() const {
   return n;
 }
 
+double Simulation::last_wall_push_energy(int w) const {
+  double loc = w >= 0 && w < (int)wall_energy_step_.size() ? wall_energy_step_[w] : 0.0, glob = 0;
+  MPI_Allreduce(&loc, &glob, 1, MPI_DOUBLE, MPI_SUM, comm_);
+  return glob;
+}
+
 long Simulation::n_global() const {
   long n = ps_.n_local(), g = 0;
   MPI_Allreduce(&n, &g, 1, MPI_LONG, MPI_SUM, comm_);

@@ -57,8 +57,12 @@ class Walls {
 
   // Keeps particles at least min_dist inside every wall; a particle found beyond the wall (d < 0)
   // is counted as crossed. Normal velocity into the wall is set to the wall's. Returns the number
-  // of crossings; pushes counts how many were moved.
-  int enforce(int n, Real* x, Real* v, Real min_dist, long& pushes) const;
+  // of crossings; pushes counts how many were moved. With energy (one entry per wall), the
+  // energy each wall's push-back gives the pushed particles (mass m each, gravity g: kinetic
+  // plus potential, J per unit width in 2D) is added to energy[w]; a moving paddle does work on
+  // the water this way as well as through the pressure.
+  int enforce(int n, Real* x, Real* v, Real min_dist, long& pushes, double* energy = nullptr, Real m = 0,
+              const Vec* g = nullptr) const;
 
  private:
   std::vector<Spec> specs_;

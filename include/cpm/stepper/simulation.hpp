@@ -117,6 +117,9 @@ class Simulation {
   long dt_reductions() const { return dt_reductions_; }
   // Pressure solves that did not converge (each one fails its step; time.retries may redo it).
   long ksp_failures() const { return ksp_failures_; }
+  // Collective. Energy [J per unit width in 2D] that wall w's push-back (cpm.wall_min_distance)
+  // gave the water in the last step (kinetic plus potential of the pushed particles).
+  double last_wall_push_energy(int w) const;
   bool failed() const { return failed_; }
   long steps_this_run() const { return step_ - first_step_; }
 
@@ -167,6 +170,7 @@ class Simulation {
   bool last_attempt_ = true;  // no retry left for the step in progress
   void step_once();
 
+  std::vector<double> wall_energy_step_;
   std::vector<Real> dens_;  // density deficit (rho0 - rho*) / rho0 per owned particle (density term)
   std::vector<Real> pos_build_, pos_old_, vel_old_, pnd_, normal_, acc_, shift_;
   std::vector<Real> wall_disp_build_;
