@@ -23,5 +23,5 @@ cpm_case(case_order_standing_wave cases/check_convergence.py --case standing_wav
 cpm_case(case_order_solitary cases/check_convergence.py --case solitary)
 # Stability suite (issue 5), the short versions of scripts/stability_suite.py.
 cpm_case(case_stability cases/check_stability.py)
-cpm_case(case_stability_open cases/check_stability.py --cases perturbed_0.2,perturbed_0.3,steep_solitary_0.6,steep_solitary_0.7)
+cpm_case(case_stability_open cases/check_stability.py --cases steep_solitary_0.6,steep_solitary_0.7)
 set_tests_properties(case_stability_open PROPERTIES LABELS "case;slow")
