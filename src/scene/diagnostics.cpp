@@ -58,9 +58,16 @@ class Diagnostics : public Part {
     const int nn = std::min<int>(ps.n_local(), nl.n_local());
     // The Voronoi density (deformation-exact, unbiased by disorder): its signed mean drift over
     // the same particles is the volume drift of the interior.
+    // The step's own deficit is reused when it is the Voronoi one (same stencil geometry).
     std::vector<Real> vor;
     const bool have = st.r.size() == (size_t)nl.n_entries() && surf.size() >= (size_t)nn && pnd.size() >= (size_t)nn;
-    if (have) compute_voronoi_density(nl, st, sim.params().L0, sim.params().re, vor);
+    const bool reuse = sim.params().density_measure == StepParams::DensityMeasure::Voronoi &&
+                       sim.density_deficit().size() >= (size_t)nn;
+    if (have && !reuse) {
+      compute_voronoi_density(nl, st, sim.params().L0, sim.params().re, vor);
+      for (Real& r : vor) r = r > 0 ? 1 / r - 1 : 0.0;
+    }
+    const std::vector<Real>& deficit = reuse ? sim.density_deficit() : vor;
     if (have)
       for (int i = 0; i < nn; ++i) {
         if (kind[i] != (int)Kind::Fluid) continue;
@@ -69,7 +76,7 @@ class Diagnostics : public Part {
         if (!surf[i]) {
           drift[0] += pnd[i] / sim.n0() - 1;
           drift[1] += 1;
-          drift[2] += vor[i] > 0 ? 1 - 1 / vor[i] : 0.0;  // 1 - A/A0
+          drift[2] -= deficit[i];  // 1 - A/A0
         }
       }
     double noise[2] = {0, 0}, gnoise[2];

@@ -105,6 +105,9 @@ class Simulation {
   const std::vector<char>& surface() const { return surface_; }
   const std::vector<Real>& surface_normal() const { return normal_; }
   const std::vector<Real>& pnd() const { return pnd_; }
+  // Density deficit of this step's evaluation, per owned particle: A/A0 - 1 with the Voronoi
+  // measure, 1 - n/n0 with the PND; empty with the divergence source.
+  const std::vector<Real>& density_deficit() const { return dens_; }
   const std::vector<Real>& velocity_old() const { return vel_old_; }
   long n_global() const;
   std::vector<std::string> part_names() const;
