@@ -69,6 +69,13 @@ Real Walls::image_pressure_offset(ImageMask mask, const Real* x, Real rho, const
   return off;
 }
 
+// Kinetic plus potential energy of one particle of mass m.
+static Real particle_energy(const Real* x, const Real* v, Real m, const Vec& g) {
+  Real e = 0;
+  for (int d = 0; d < kDim; ++d) e += 0.5 * m * v[d] * v[d] - m * g[d] * x[d];
+  return e;
+}
+
 int Walls::enforce(int n, Real* x, Real* v, Real min_dist, long& pushes, double* energy, Real m,
                    const Vec* g) const {
   int crossed = 0;
@@ -81,20 +88,13 @@ int Walls::enforce(int n, Real* x, Real* v, Real min_dist, long& pushes, double*
       if (dist < 0) ++crossed;
       ++pushes;
       const Vec& nrm = planes_.plane(w).normal;
-      Real e0 = 0;
-      if (energy) {
-        for (int d = 0; d < kDim; ++d) e0 += 0.5 * m * vi[d] * vi[d] - m * (*g)[d] * xi[d];
-      }
+      const Real e0 = energy ? particle_energy(xi, vi, m, *g) : 0.0;
       for (int d = 0; d < kDim; ++d) xi[d] += (min_dist - dist) * nrm[d];
       Real un = 0;
       for (int d = 0; d < kDim; ++d) un += vi[d] * nrm[d];
       if (un < vel_[w])
         for (int d = 0; d < kDim; ++d) vi[d] += (vel_[w] - un) * nrm[d];
-      if (energy) {
-        Real e1 = 0;
-        for (int d = 0; d < kDim; ++d) e1 += 0.5 * m * vi[d] * vi[d] - m * (*g)[d] * xi[d];
-        energy[w] += e1 - e0;
-      }
+      if (energy) energy[w] += particle_energy(xi, vi, m, *g) - e0;
     }
   }
   return crossed;
