@@ -71,7 +71,8 @@ Real lattice_pnd(Real L0, Real re) {
 }
 
 void detect_free_surface(const NeighborList& nl, const Stencils& st, Real s,
-                         std::vector<char>& surface, std::vector<Real>& normal) {
+                         std::vector<char>& surface, std::vector<Real>& normal, Real min_gap,
+                         const ArcWalls* walls) {
   static_assert(kDim == 2, "arc method implemented for 2D; 3D needs spherical caps");
   const int n = nl.n_local();
   surface.assign(n, 0);
@@ -93,6 +94,24 @@ void detect_free_surface(const NeighborList& nl, const Stencils& st, Real s,
         iv.push_back({0, b - two_pi});
       } else {
         iv.push_back({a, b});
+      }
+    }
+    if (walls && walls->planes && walls->skin > 0) {
+      const MirrorPlanes& pl = *walls->planes;
+      for (int w = 0; w < pl.size(); ++w) {
+        Real c = (pl.distance(w, walls->x + (size_t)i * kDim) - walls->skin) / s;
+        if (c >= 1) continue;
+        const Vec& nw = pl.plane(w).normal;
+        Real th = std::atan2(-nw[1], -nw[0]), ph = std::acos(std::max<Real>(-1, c));
+        Real a = th - ph;
+        a -= two_pi * std::floor(a / two_pi);
+        Real b = a + 2 * ph;
+        if (b > two_pi) {
+          iv.push_back({a, two_pi});
+          iv.push_back({0, b - two_pi});
+        } else {
+          iv.push_back({a, b});
+        }
       }
     }
     if (iv.empty()) {
@@ -118,7 +137,7 @@ void detect_free_surface(const NeighborList& nl, const Stencils& st, Real s,
       best = wrap;
       best_mid = end + 0.5 * wrap;
     }
-    if (best > tol) {
+    if (best > tol && best > min_gap) {
       surface[i] = 1;
       normal[(size_t)i * kDim] = std::cos(best_mid);
       normal[(size_t)i * kDim + 1] = std::sin(best_mid);

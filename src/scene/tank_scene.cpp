@@ -90,6 +90,8 @@ StepParams read_params(Config& cfg, Real L0) {
   p.re = nc.get_double("influence_radius", 2.1, 1.5, 4.0) * p.L0;
   p.skin = nc.get_double("skin", 0.3, 0.05, 2.0) * p.L0;
   p.arc_radius = nc.get_double("arc_radius", 1.0, 0.5, 2.0) * p.L0;
+  p.arc_min_gap = nc.get_double("arc_min_gap", 0.0, 0.0, 45.0) * M_PI / 180.0;
+  p.arc_wall_skin = nc.get_double("arc_wall_skin", 0.5, 0.0, 1.0) * p.L0;
   p.surface_pnd_ratio = nc.get_double("surface_pnd_ratio", 0.0, 0.0, 1.0);
   p.surface_max_gap = nc.get_double("surface_max_gap", 90.0, 0.0, 180.0) * M_PI / 180.0;
   p.ppe_diagonal_shift = nc.get_double("ppe_diagonal_shift", 0.0, 0.0, 0.1);

@@ -223,7 +223,8 @@ void Simulation::evaluate_at_current_positions() {
       for (size_t i = 0; i < pnd_.size(); ++i) dens_[i] = 1 - pnd_[i] / n0_;
     }
   }
-  detect_free_surface(nl_, st_, p_.arc_radius, surface_, normal_);
+  const ArcWalls arc_walls{&walls_.planes(), ps_.real(ps_.pos), p_.arc_wall_skin};
+  detect_free_surface(nl_, st_, p_.arc_radius, surface_, normal_, p_.arc_min_gap, &arc_walls);
   std::int64_t* sf = ps_.integer(h_surface);
   const std::int64_t* kind = ps_.integer(ps_.kind);
   long loc[3] = {0, st_.n_fallback, 0};
@@ -555,11 +556,12 @@ void Simulation::fail(const std::string& what, const std::vector<int>& bad_local
 
 void Simulation::run(long log_interval) {
   const double start = wall_time();
+  const long step0 = step_;  // a restart begins at the checkpoint's step
   while ((p_.t_end <= 0 || t_ < p_.t_end - 1e-12 * p_.t_end) && (p_.max_steps < 0 || step_ < p_.max_steps)) {
     step();
     const bool last = t_ >= p_.t_end - 1e-12 * p_.t_end || (p_.max_steps >= 0 && step_ >= p_.max_steps);
     if (log_interval > 0 && (step_ % log_interval == 0 || last)) {
-      double per = (wall_time() - start) / std::max<long>(1, step_);
+      double per = (wall_time() - start) / std::max<long>(1, step_ - step0);
       double remaining = dt_ > 0 ? (p_.t_end - t_) / dt_ : 0;
       if (p_.max_steps >= 0) remaining = std::min(remaining, (double)(p_.max_steps - step_));
       log_info("step %6ld  t %.5f  dt %.3e  N %ld  ksp %3d res %.2e  |v|max %.3e  vol.err %.2e  "

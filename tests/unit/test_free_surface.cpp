@@ -14,7 +14,7 @@ static void geometry(const ParticleStore& ps, const MirrorPlanes& planes, const 
   compute_geometry(ps, nl, planes, re, st);
 }
 
-static void run(double perturb, bool bed, unsigned seed) {
+static void run(double perturb, bool bed, unsigned seed, double min_gap = 0) {
   const int nx = 24, ny = 14;
   const double L0 = 0.01, re = 2.1 * L0;
   ParticleStore ps;
@@ -26,7 +26,7 @@ static void run(double perturb, bool bed, unsigned seed) {
   geometry(ps, planes, CellGrid(Vec{-0.05, -0.05}, Vec{0.3, 0.2}, re), re, nl, st);
   std::vector<char> surf;
   std::vector<Real> normal;
-  detect_free_surface(nl, st, 1.0 * L0, surf, normal);
+  detect_free_surface(nl, st, 1.0 * L0, surf, normal, min_gap);
   // Regular lattice: exactly the perimeter. Perturbed: never an interior particle, and (a
   // perturbed perimeter can be covered by chance) at least 97 % of the perimeter.
   int perim = 0, perim_found = 0;
@@ -50,6 +50,99 @@ TEST(ArcMethod, PerturbedLatticePerimeter) {
 }
 TEST(ArcMethod, PerturbedLatticeOnBed) {
   for (unsigned s = 1; s <= 5; ++s) run(0.3, true, s);
+}
+
+// cpm.arc_min_gap = 5 deg changes none of the above: a flat surface particle's open arc is
+// 60 deg, a perturbed one's rarely below 5.
+TEST(ArcMethod, MinimumGapKeepsThePerimeter) {
+  run(0.0, false, 1, 5 * M_PI / 180);
+  run(0.0, true, 1, 5 * M_PI / 180);
+  for (unsigned s = 1; s <= 5; ++s) run(0.3, true, s, 5 * M_PI / 180);
+}
+
+// A particle held half a spacing off a decelerating paddle, its neighbours in a staggered
+// column (from a snapshot of the 10 mm flume, t = 0.704 s): the arc method leaves a sliver of
+// under a degree open, and p = 0 there took the pressure of the whole column near the paddle
+// from 1,700 to 200-500 Pa for a few steps (paddle force down by 117 N/m). With a minimum gap
+// of 5 deg it is interior, and so it is with the paddle's skin (the default).
+TEST(ArcMethod, SliverBesideAWallIsNoSurface) {
+  const double L0 = 0.01, re = 2.1 * L0;
+  const double rel[][2] = {{0.000, 0.000},  {0.468, -0.427}, {0.457, 1.023}, {1.112, -0.142}, {0.000, 1.558},
+                           {0.000, -1.740}, {1.111, 1.367},  {0.517, -1.690}, {1.831, -0.190}, {1.140, -1.700}};
+  const int n = sizeof(rel) / sizeof(rel[0]);
+  ParticleStore ps;
+  ps.resize_local(n);
+  for (int k = 0; k < n; ++k) {
+    ps.integer(ps.gid)[k] = k;
+    ps.real(ps.pos)[2 * k] = 0.1 + rel[k][0] * L0;
+    ps.real(ps.pos)[2 * k + 1] = 0.1 + rel[k][1] * L0;
+  }
+  MirrorPlanes planes;
+  planes.add({Vec{0.1 - 0.5 * L0, 0.0}, Vec{1, 0}});
+  NeighborList nl;
+  Stencils st;
+  geometry(ps, planes, CellGrid(Vec{0.0, 0.0}, Vec{0.2, 0.2}, re), re, nl, st);
+  std::vector<char> surf;
+  std::vector<Real> normal;
+  detect_free_surface(nl, st, 1.0 * L0, surf, normal);
+  EXPECT_TRUE(surf[0]) << "the configuration no longer leaves a sliver: the test proves nothing";
+  detect_free_surface(nl, st, 1.0 * L0, surf, normal, 5 * M_PI / 180);
+  EXPECT_FALSE(surf[0]);
+  const ArcWalls walls{&planes, ps.real(ps.pos), 0.5 * L0};
+  detect_free_surface(nl, st, 1.0 * L0, surf, normal, 0, &walls);
+  EXPECT_FALSE(surf[0]);
+}
+
+// A particle in the corner of the paddle and the bed, half a spacing from the paddle and 0.92
+// from the bed (from a snapshot of the 5 mm flume, t = 0.706 s, where it flipped between
+// surface and interior every step and the pressure at the paddle's foot swung between 0.3 and
+// 6.5 kPa): the corner image is 2.1 L0 away, beyond the circles' reach, and an arc of about
+// 7 deg towards the corner stays open, wider than the minimum gap. The walls' skin covers it.
+TEST(ArcMethod, CornerSliverIsCoveredByTheWallSkin) {
+  const double L0 = 0.005, re = 2.1 * L0;
+  const double rel[][2] = {{0.000, 0.000}, {0.503, -0.305}, {1.139, -0.150}, {0.000, 1.154},
+                           {1.080, 1.053}, {0.507, 1.681},  {1.822, -0.069}};
+  const int n = sizeof(rel) / sizeof(rel[0]);
+  const double x0 = 0.1, y0 = 0.9159 * L0;
+  ParticleStore ps;
+  ps.resize_local(n);
+  for (int k = 0; k < n; ++k) {
+    ps.integer(ps.gid)[k] = k;
+    ps.real(ps.pos)[2 * k] = x0 + rel[k][0] * L0;
+    ps.real(ps.pos)[2 * k + 1] = y0 + rel[k][1] * L0;
+  }
+  MirrorPlanes planes;
+  planes.add({Vec{0.0, 0.0}, Vec{0, 1}});
+  planes.add({Vec{x0 - 0.5 * L0, 0.0}, Vec{1, 0}});
+  NeighborList nl;
+  Stencils st;
+  geometry(ps, planes, CellGrid(Vec{0.05, -0.05}, Vec{0.2, 0.1}, re), re, nl, st);
+  std::vector<char> surf;
+  std::vector<Real> normal;
+  const double min_gap = 5 * M_PI / 180;
+  detect_free_surface(nl, st, 1.0 * L0, surf, normal, min_gap);
+  EXPECT_TRUE(surf[0]) << "the configuration no longer leaves a corner arc open: the test proves nothing";
+  EXPECT_LT(normal[1], -0.5) << "the open arc points down into the corner";
+  const ArcWalls walls{&planes, ps.real(ps.pos), 0.5 * L0};
+  detect_free_surface(nl, st, 1.0 * L0, surf, normal, min_gap, &walls);
+  EXPECT_FALSE(surf[0]);
+  // The skin does not hide a real surface next to a wall: the top particle of a column standing
+  // half a spacing off a wall still has its open arc upwards.
+  {
+    ParticleStore col;
+    test::fill_lattice(col, 6, 8, L0, 0.0, 1);
+    MirrorPlanes walls2;
+    walls2.add({Vec{0.0, 0.0}, Vec{0, 1}});
+    walls2.add({Vec{0.0, 0.0}, Vec{1, 0}});
+    NeighborList nl2;
+    Stencils st2;
+    geometry(col, walls2, CellGrid(Vec{-0.05, -0.05}, Vec{0.1, 0.1}, re), re, nl2, st2);
+    const ArcWalls w2{&walls2, col.real(col.pos), 0.5 * L0};
+    detect_free_surface(nl2, st2, 1.0 * L0, surf, normal, min_gap, &w2);
+    for (int j = 0; j < 8; ++j)
+      for (int i = 0; i < 6; ++i)
+        EXPECT_EQ((bool)surf[j * 6 + i], j == 7 || i == 5) << "i=" << i << " j=" << j;
+  }
 }
 
 TEST(Pnd, LatticeValueMatchesInteriorParticles) {

@@ -23,9 +23,22 @@ void compute_voronoi_density(const NeighborList& nl, const Stencils& st, Real L0
 // Arc method (Dilts 2000; numerics reference, Section 4). Particle i is on the free surface if
 // part of its circle of radius s is covered by no neighbour's circle (mirrors count).
 // surface[i] = 1/0; normal gets the unit vector through the middle of the largest open arc
-// (outward normal estimate), zero for interior particles. Not collective.
+// (outward normal estimate), zero for interior particles. An open arc no wider than min_gap
+// [rad] does not count: a particle squeezed between two rows can leave slivers of a fraction of
+// a degree open, and p = 0 on such an interior particle drains the pressure of the whole column
+// around it. With walls, the wall's own skin covers too: the points of the circle closer than
+// walls->skin to a wall (the layer the first particle row stands for, where no free surface can
+// be while the water touches the wall). Without it a particle in a corner, half a spacing from
+// one wall and 0.9 from the other, leaves a 7 deg arc towards the corner open (the corner image
+// lies just beyond 2 s) and flips between surface and interior from step to step. Not collective.
+struct ArcWalls {
+  const MirrorPlanes* planes = nullptr;
+  const Real* x = nullptr;  // particle positions (local particles)
+  Real skin = 0;            // [m]
+};
 void detect_free_surface(const NeighborList& nl, const Stencils& st, Real s,
-                         std::vector<char>& surface, std::vector<Real>& normal);
+                         std::vector<char>& surface, std::vector<Real>& normal, Real min_gap = 0,
+                         const ArcWalls* walls = nullptr);
 
 // Largest angle [rad] between the directions to consecutive neighbours of i within r (mirrors
 // and fixed particles count); 2 pi with no neighbour. An interior particle of a (distorted)

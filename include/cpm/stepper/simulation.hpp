@@ -22,6 +22,8 @@ struct StepParams {
   Real re = 0;              // influence radius [m]
   Real skin = 0;            // Verlet skin [m]
   Real arc_radius = 0;      // arc-method circle radius [m]
+  Real arc_min_gap = 0;     // arc method: open arcs up to this wide [rad] do not make a surface particle
+  Real arc_wall_skin = 0;   // arc method: circle points closer than this to a wall [m] are covered
   Real ppe_diagonal_shift = 0;  // relative shift of fluid PPE diagonals (0: none)
   Real surface_pnd_ratio = 0;  // also surface where n_i < ratio n0 (0: arc method only)
   Real surface_max_gap = 0;    // also surface where the neighbours leave an angular gap above this [rad] (0: off; input default 90 deg)
