@@ -18,6 +18,6 @@ text = text.replace("spacing: 0.00142875", f"spacing: {a / div!r}")
 text = text.replace("reference: data/", "reference: " + __import__("os").path.abspath("input/data") + "/")
 open(path, "w").write(text)
 PY
-cpm_bin=build/cpm; [ -x "$cpm_bin" ] || cpm_bin=cpm
+cpm_bin=${CPM_BIN:-build/cpm}; [ -x "$cpm_bin" ] || cpm_bin=cpm
 mpirun -n "$ranks" "$cpm_bin" "$work/bench.yaml" --output "$work/out" --max-steps "$steps" "$@" | grep -v '^step'
 rm -rf "$work"
