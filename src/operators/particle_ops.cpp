@@ -79,22 +79,24 @@ void detect_free_surface(const NeighborList& nl, const Stencils& st, Real s,
   normal.assign((size_t)n * kDim, 0.0);
   const Real two_pi = 2 * M_PI, tol = 1e-9;
   std::vector<std::pair<Real, Real>> iv;
+  // The covered arc [th - ph, th + ph], as one or two intervals within [0, 2 pi).
+  auto add_arc = [&iv, two_pi](Real th, Real ph) {
+    Real a = th - ph;
+    a -= two_pi * std::floor(a / two_pi);
+    const Real b = a + 2 * ph;
+    if (b > two_pi) {
+      iv.push_back({a, two_pi});
+      iv.push_back({0, b - two_pi});
+    } else {
+      iv.push_back({a, b});
+    }
+  };
   for (int i = 0; i < n; ++i) {
     iv.clear();
     for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e) {
       Real d = st.r[e];
       if (!(d < 2 * s) || d <= 0) continue;
-      Real th = std::atan2(st.dx[(size_t)e * kDim + 1], st.dx[(size_t)e * kDim]);
-      Real ph = std::acos(d / (2 * s));
-      Real a = th - ph, b = th + ph;
-      a -= two_pi * std::floor(a / two_pi);
-      b = a + 2 * ph;
-      if (b > two_pi) {
-        iv.push_back({a, two_pi});
-        iv.push_back({0, b - two_pi});
-      } else {
-        iv.push_back({a, b});
-      }
+      add_arc(std::atan2(st.dx[(size_t)e * kDim + 1], st.dx[(size_t)e * kDim]), std::acos(d / (2 * s)));
     }
     if (walls && walls->planes && walls->skin > 0) {
       const MirrorPlanes& pl = *walls->planes;
@@ -102,16 +104,7 @@ void detect_free_surface(const NeighborList& nl, const Stencils& st, Real s,
         Real c = (pl.distance(w, walls->x + (size_t)i * kDim) - walls->skin) / s;
         if (c >= 1) continue;
         const Vec& nw = pl.plane(w).normal;
-        Real th = std::atan2(-nw[1], -nw[0]), ph = std::acos(std::max<Real>(-1, c));
-        Real a = th - ph;
-        a -= two_pi * std::floor(a / two_pi);
-        Real b = a + 2 * ph;
-        if (b > two_pi) {
-          iv.push_back({a, two_pi});
-          iv.push_back({0, b - two_pi});
-        } else {
-          iv.push_back({a, b});
-        }
+        add_arc(std::atan2(-nw[1], -nw[0]), std::acos(std::max<Real>(-1, c)));
       }
     }
     if (iv.empty()) {

@@ -14,6 +14,16 @@ static void geometry(const ParticleStore& ps, const MirrorPlanes& planes, const 
   compute_geometry(ps, nl, planes, re, st);
 }
 
+// Particles at x0 + rel[k] L0 (offsets in units of the spacing), global ids 0..n-1.
+static void place(ParticleStore& ps, const double (*rel)[2], int n, double L0, double x0, double y0) {
+  ps.resize_local(n);
+  for (int k = 0; k < n; ++k) {
+    ps.integer(ps.gid)[k] = k;
+    ps.real(ps.pos)[2 * k] = x0 + rel[k][0] * L0;
+    ps.real(ps.pos)[2 * k + 1] = y0 + rel[k][1] * L0;
+  }
+}
+
 static void run(double perturb, bool bed, unsigned seed, double min_gap = 0) {
   const int nx = 24, ny = 14;
   const double L0 = 0.01, re = 2.1 * L0;
@@ -71,12 +81,7 @@ TEST(ArcMethod, SliverBesideAWallIsNoSurface) {
                            {0.000, -1.740}, {1.111, 1.367},  {0.517, -1.690}, {1.831, -0.190}, {1.140, -1.700}};
   const int n = sizeof(rel) / sizeof(rel[0]);
   ParticleStore ps;
-  ps.resize_local(n);
-  for (int k = 0; k < n; ++k) {
-    ps.integer(ps.gid)[k] = k;
-    ps.real(ps.pos)[2 * k] = 0.1 + rel[k][0] * L0;
-    ps.real(ps.pos)[2 * k + 1] = 0.1 + rel[k][1] * L0;
-  }
+  place(ps, rel, n, L0, 0.1, 0.1);
   MirrorPlanes planes;
   planes.add({Vec{0.1 - 0.5 * L0, 0.0}, Vec{1, 0}});
   NeighborList nl;
@@ -105,12 +110,7 @@ TEST(ArcMethod, CornerSliverIsCoveredByTheWallSkin) {
   const int n = sizeof(rel) / sizeof(rel[0]);
   const double x0 = 0.1, y0 = 0.9159 * L0;
   ParticleStore ps;
-  ps.resize_local(n);
-  for (int k = 0; k < n; ++k) {
-    ps.integer(ps.gid)[k] = k;
-    ps.real(ps.pos)[2 * k] = x0 + rel[k][0] * L0;
-    ps.real(ps.pos)[2 * k + 1] = y0 + rel[k][1] * L0;
-  }
+  place(ps, rel, n, L0, x0, y0);
   MirrorPlanes planes;
   planes.add({Vec{0.0, 0.0}, Vec{0, 1}});
   planes.add({Vec{x0 - 0.5 * L0, 0.0}, Vec{1, 0}});
@@ -192,12 +192,7 @@ TEST(AngularGap, LatticeInteriorSurfaceAndPushedParticle) {
   const double rel[][2] = {{0, 0},        {-1.62, -1.04}, {-0.47, -1.23}, {0.57, -1.14}, {1.65, -0.93}, {-1.17, -1.63},
                            {1.2, 0.18},   {1.82, 0.21},   {0.6, 0.34},    {-0.42, 0.43}, {-1.49, 0.61}};
   ParticleStore ps;
-  ps.resize_local(11);
-  for (int k = 0; k < 11; ++k) {
-    ps.integer(ps.gid)[k] = k;
-    ps.real(ps.pos)[2 * k] = 0.1 + rel[k][0] * L0;
-    ps.real(ps.pos)[2 * k + 1] = 0.1 + rel[k][1] * L0;
-  }
+  place(ps, rel, 11, L0, 0.1, 0.1);
   MirrorPlanes planes;
   NeighborList nl;
   Stencils st;
