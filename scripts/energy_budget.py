@@ -8,7 +8,7 @@ step itself, all in J/m:
 
   dE          energy(t) - energy(0)
   work        the paddle's work to t (pressure force times velocity; 0 without a wavemaker)
-  <columns>   energy_budget.csv's sums (density_term, shifting, collision, wall_push, ...)
+  <columns>   energy_budget.csv's sums (density_term, shifting, collision, wall_push_<wall>, ...)
   projection  dE - work - sum of the columns: the projection step's own gain beyond the work
   net         dE - work - the paddle's push-back: what the scheme created (> 0) or lost (< 0)
 """

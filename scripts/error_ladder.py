@@ -182,12 +182,26 @@ class StandingWave(Case):
     ranks = [2]
     amplitude, wavelength, depth = 0.015, 2.0, 0.48
     # The period converges to the finite-amplitude value, 0.2 % off linear theory at k a = 0.047:
-    # its error against linear theory must fall, not at a set order.
-    expect = {"amplitude": 1.0, "period": 0.2}
+    # its error against linear theory must fall, not at a set order. The mode-1 amplitude and its
+    # decay fall at first order (0.98-1.07 over 0.04 / 0.02 / 0.01 m); 0.9 leaves room for the
+    # last digit, as for the hydrostatic pressure.
+    expect = {"amplitude": 0.9, "decay_per_period": 0.9, "period": 0.2}
+
+    def mode_amplitude(self, c):
+        """The surface projected on mode 1: a_1(t) = (2/N) sum_i eta(x_i) cos(pi x_i / L) over the
+        midpoint gauges S00.. (exact for the discrete cosines below N); the wall gauge W where an
+        older input has no midpoint gauges. A gauge that is dry at a sample is left out of it."""
+        names = sorted(k for k in c if re.fullmatch(r"S\d\d", k))
+        if not names:
+            return c["W"]
+        n, L = len(names), self.wavelength / 2  # the tank holds half a wave length
+        xs = [(i + 0.5) * L / n for i in range(n)]
+        return [(2.0 / n) * sum(c[g][j] * math.cos(math.pi * x / L) for g, x in zip(names, xs)
+                                if not math.isnan(c[g][j])) for j in range(len(c["time"]))]
 
     def measure(self, out, s, L0):
         c = read_csv(os.path.join(out, "gauges.csv"))
-        t, y = c["time"], c["W"]
+        t, y = c["time"], self.mode_amplitude(c)
         T_lin = standing_wave_period(self.wavelength, self.depth)
         zc = zero_crossings(t, y)
         period = 2 * (zc[-1] - zc[0]) / (len(zc) - 1) if len(zc) >= 2 else float("nan")

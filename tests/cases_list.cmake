@@ -26,6 +26,4 @@ cpm_case(case_order_standing_wave cases/check_convergence.py --case standing_wav
 cpm_case(case_order_solitary cases/check_convergence.py --case solitary)
 # Stability suite (issue 5), the short versions of scripts/stability_suite.py.
 cpm_case(case_stability cases/check_stability.py)
-cpm_case(case_stability_open cases/check_stability.py --cases steep_solitary_0.7)
-set_tests_properties(case_stability_open PROPERTIES LABELS "case;slow")
 cpm_case(case_eddy_viscosity cases/check_eddy_viscosity.py)

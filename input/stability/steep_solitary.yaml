@@ -1,6 +1,7 @@
 # Steep solitary wave (H/h = 0.6; the suite also runs 0.7) over the base-case breakwater, a
 # shortened flume (end wall 1.5 m behind the breakwater) at L0 = 0.01 m (issue 5, stability):
-# the wave breaks over and behind the breakwater and splashes.
+# the wave breaks over and behind the breakwater and splashes. The suite runs H/h = 0.7 at
+# L0 = 0.005 m with parts.viscosity.mixing_length 0.004 m (docs/stability.md).
 scene: steep solitary wave over a submerged breakwater
 domain: {lo: [-2.55, -0.05], hi: [1.55, 0.6]}
 particles: {spacing: 0.01}

@@ -123,7 +123,8 @@ void Simulation::step_once() {
     wall_energy_step_.assign(walls_.size(), 0.0);
     int crossed = walls_.enforce(n, ps_.real(ps_.pos), ps_.real(ps_.vel), p_.wall_min_distance, pushes,
                                  wall_energy_step_.data(), mass, &p_.gravity);
-    for (double e : wall_energy_step_) budget_.back() += e;
+    const size_t first_wall = budget_.size() - wall_energy_step_.size();
+    for (size_t w = 0; w < wall_energy_step_.size(); ++w) budget_[first_wall + w] += wall_energy_step_[w];
     long loc[2] = {crossed, pushes}, glob[2];
     MPI_Allreduce(loc, glob, 2, MPI_LONG, MPI_SUM, comm_);
     stats_.wall_crossings = glob[0];

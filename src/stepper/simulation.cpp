@@ -117,7 +117,9 @@ void Simulation::initialize(const CellGrid& grid) {
   }
   budget_names_ = {"density_term"};
   for (auto* part : hook_post_pos_) budget_names_.push_back(part->name());
-  budget_names_.push_back("wall_push");
+  // One column per wall: which wall's push-back gives (or takes) the energy.
+  for (int w = 0; w < walls_.size(); ++w)
+    budget_names_.push_back("wall_push_" + (walls_.spec(w).name.empty() ? std::to_string(w) : walls_.spec(w).name));
   budget_.assign(budget_names_.size(), 0.0);
   walls_.set_time(t_);
   ppe_ = std::make_unique<LinearSystem>(comm_, "ppe_", ppe_yaml_);

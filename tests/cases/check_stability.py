@@ -2,8 +2,8 @@
 scripts/stability_suite.py runs to its end without NaN or a hang, nothing passes a wall, no
 energy is created beyond the work put in, still water stays still, the stiff viscous case limits
 dt and says so. The figures are printed (the full suite's table is in docs/stability.md).
-Without --cases: the cases the method passes today (stability_suite.PASSING); the others run in
-the slow test case_stability_open (known failing, docs/stability.md)."""
+Without --cases: the cases the method passes today (stability_suite.PASSING: all of them since
+session 9; stability_suite.OPEN names any that does not, docs/stability.md)."""
 import os
 import sys
 import cpmtest as t

@@ -130,7 +130,7 @@ class Simulation {
   // Energy budget: what each change of the particles that is not the projection step itself gave
   // the fluid (kinetic plus potential, J per unit width in 2D), summed over the steps of this
   // run: "density_term" (the position correction of cpm.pnd_term: position), one entry per
-  // post-position part (shifting, collision, structures), "wall_push" (every wall's push-back,
+  // post-position part (shifting, collision, structures), "wall_push_<wall>" (each wall's push-back,
   // the paddle's included). Collective; the names are fixed after initialize.
   const std::vector<std::string>& energy_budget_names() const { return budget_names_; }
   std::vector<double> energy_budget() const;
