@@ -181,11 +181,11 @@ class StandingWave(Case):
     quick = [0.04, 0.02, 0.01]
     ranks = [2]
     amplitude, wavelength, depth = 0.015, 2.0, 0.48
-    # The period converges to the finite-amplitude value, 0.2 % off linear theory at k a = 0.047:
-    # its error against linear theory must fall, not at a set order. The mode-1 amplitude and its
-    # decay fall at first order (0.98-1.07 over 0.04 / 0.02 / 0.01 m); 0.9 leaves room for the
-    # last digit, as for the hydrostatic pressure.
-    expect = {"amplitude": 0.9, "decay_per_period": 0.9, "period": 0.2}
+    # On the mode-1 amplitude the period, the amplitude and its decay fall at first order (orders
+    # 0.95-1.28 over 0.04 ... 0.005 m; the finite-amplitude shift of the period at k a = 0.047 is
+    # below the 0.08 % left at 5 mm); 0.9 leaves room for the last digit, as for the hydrostatic
+    # pressure.
+    expect = {"amplitude": 0.9, "decay_per_period": 0.9, "period": 0.9}
 
     def mode_amplitude(self, c):
         """The surface projected on mode 1: a_1(t) = (2/N) sum_i eta(x_i) cos(pi x_i / L) over the
