@@ -88,8 +88,9 @@ CASES = [
     Case("steep_solitary_0.6", "input/stability/steep_solitary.yaml", 0.14, 0.0,
          short_edits=[end_time("2.2")], note="H/h = 0.6 over the breakwater, L0 = 0.01 m"),
     # At the breaking limit (E1 crest 0.75-0.8 h) L0 = 0.01 m leaves 10 particles in the crest and the
-    # scheme makes 0.19-0.24 rho g h^3 beyond the work (the check allows 0.095); at 0.005 m 0.064,
-    # with the same check (docs/stability.md): this case is run at h/L0 = 28.
+    # scheme makes 0.19-0.24 rho g h^3 beyond the work (the check allows 0.095); at 0.005 m 0.064 /
+    # 0.167 at 1 / 2 ranks (after the breaking); at 0.005 m with the mixing-length closure 0.061 /
+    # 0.062, the same check (docs/stability.md). So this case runs at h/L0 = 28 with the closure.
     Case("steep_solitary_0.7", "input/stability/steep_solitary.yaml", 0.14, 0.0,
          edits=[(r"height:\s*0\.084", "height: 0.098"), (r"spacing:\s*0\.01\}", "spacing: 0.005}"),
                 (r"\nparts:\n", "\nparts:\n  viscosity: {nu: 1.0e-6, mixing_length: 0.004}\n")],
