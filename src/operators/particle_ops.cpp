@@ -55,20 +55,22 @@ void compute_voronoi_density(const NeighborList& nl, const Stencils& st, Real L0
   }
 }
 
-Real lattice_pnd(Real L0, Real re) {
+Real lattice_moment(Real L0, Real re, int power) {
   const int m = (int)std::ceil(re / L0) + 1;
   Real s = 0;
-  static_assert(kDim == 2 || kDim == 3, "lattice PND for 2D and 3D");
+  static_assert(kDim == 2 || kDim == 3, "lattice sums for 2D and 3D");
   const int zl = kDim == 3 ? -m : 0, zh = kDim == 3 ? m : 0;
   for (int a = -m; a <= m; ++a)
     for (int b = -m; b <= m; ++b)
       for (int c = zl; c <= zh; ++c) {
         if (a == 0 && b == 0 && c == 0) continue;
         Real r = L0 * std::sqrt((Real)(a * a + b * b + c * c));
-        if (r < re) s += re / r - 1;
+        if (r < re) s += std::pow(r, power) * (re / r - 1);
       }
   return s;
 }
+
+Real lattice_pnd(Real L0, Real re) { return lattice_moment(L0, re, 0); }
 
 void detect_free_surface(const NeighborList& nl, const Stencils& st, Real s,
                          std::vector<char>& surface, std::vector<Real>& normal, Real min_gap,

@@ -6,6 +6,15 @@
 // WLS velocity gradient, and the term is (nu + nu_t,i) lap v_i (the gradient of nu_t is left out).
 // Or Prandtl's mixing length (`mixing_length: l` [m]): nu_t,i = l^2 |S_i|, a length of the flow
 // rather than of the particles, so the model does not fade as L0 is refined.
+// At free-surface particles (and where the second-order fit was refused) the one-sided WLS
+// Laplacian can be anti-diffusive, so by default the term is left out there (`free_surface:
+// skip`). `free_surface: mps` gives them the MPS Laplacian instead (Koshizuka & Oka 1996),
+// lap v_i = 2 d / (lambda n0) sum_j w(r_ij) (v_j - v_i), w = r_e / r - 1, n0 and lambda of the
+// ideal lattice: diffusive for any neighbourhood (every coefficient >= 0, their sum at most
+// 2 d / lambda, inside the explicit limit), and with the lattice n0 a truncated neighbourhood
+// leaves the missing side's flux out, i.e. a stress-free surface. Their eddy viscosity comes from
+// the first-order WLS gradient. Without it a breaking crest's surface layer keeps its speed
+// while the closure damps the water under it.
 #include <mpi.h>
 
 #include <algorithm>
@@ -13,6 +22,7 @@
 
 #include "cpm/core/log.hpp"
 #include "cpm/core/timer.hpp"
+#include "cpm/operators/particle_ops.hpp"
 #include "cpm/scene/parts.hpp"
 #include "cpm/stepper/simulation.hpp"
 
@@ -25,10 +35,13 @@ class Viscosity : public Part {
     cs_ = cfg.get_double("smagorinsky", 0.0, 0.0, 0.5);
     lm_ = cfg.get_double("mixing_length", 0.0, 0.0, 10.0);
     if (cs_ > 0 && lm_ > 0) cfg.fail("mixing_length", "give either smagorinsky or mixing_length, not both");
+    surface_mps_ = cfg.get_string("free_surface", "skip", {"skip", "mps"}) == "mps";
   }
   const char* name() const override { return "viscosity"; }
   unsigned setup(Simulation& sim) override {
     phase_ = register_phase("viscosity");
+    const Real L0 = sim.params().L0, re = sim.params().re;
+    mps_coef_ = 2.0 * kDim / lattice_moment(L0, re, 2);  // 2 d / (lambda n0), lambda n0 = sum r^2 w
     return kForce | kTimeStep;
   }
   void add_force(Simulation& sim, std::vector<Real>& acc) override {
@@ -45,15 +58,26 @@ class Viscosity : public Part {
     const Real l2 = lm_ > 0 ? lm_ * lm_ : cs_ * cs_ * sim.params().L0 * sim.params().L0;
     const bool eddy = l2 > 0;
     nut_local_max_ = 0;
+    const Real re = sim.params().re;
     for (int i = 0; i < ps.n_local(); ++i) {
       // An explicit diffusion step is stable only with a diffusive stencil (sum of c_ij > 0).
       // One-sided second-order Laplacians at the free surface can be anti-diffusive; there, and
-      // where the fit was refused, the viscous term is left out (the free-surface shear stress
-      // is negligible for water waves).
-      if (st_.fallback[i] || surf[i]) continue;
-      Real csum = 0;
-      for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e) csum += st_.valid[e] ? st_.lap[e] : 0.0;
-      if (!(csum > 0)) continue;
+      // where the fit was refused, the WLS Laplacian is not used: the term is left out (`skip`,
+      // the free-surface shear stress is negligible for laminar water waves) or taken by the
+      // MPS form (`mps`).
+      bool mps = st_.fallback[i] || surf[i];
+      if (mps && !surface_mps_) continue;
+      if (!mps) {
+        Real csum = 0;
+        for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e) csum += st_.valid[e] ? st_.lap[e] : 0.0;
+        if (!(csum > 0)) {
+          if (!surface_mps_) continue;
+          mps = true;
+        }
+      }
+      // The first-order gradient where the second-order one is not used (st_.grad holds it
+      // already at refused fits).
+      const std::vector<Real>& grad = mps ? st_.grad1 : st_.grad;
       Real lap[kDim] = {}, g[kDim][kDim] = {};
       for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e) {
         if (!st_.valid[e]) continue;
@@ -62,11 +86,12 @@ class Viscosity : public Part {
           sim.walls().image_velocity(nl.mask[e], vj, img);
           vj = img;
         }
-        for (int c = 0; c < kDim; ++c) {
-          const Real dv = vj[c] - v[(size_t)i * kDim + c];
-          lap[c] += st_.lap[e] * dv;
+        const Real c = mps ? mps_coef_ * (re / st_.r[e] - 1) : st_.lap[e];
+        for (int k = 0; k < kDim; ++k) {
+          const Real dv = vj[k] - v[(size_t)i * kDim + k];
+          lap[k] += c * dv;
           if (eddy)
-            for (int d = 0; d < kDim; ++d) g[c][d] += st_.grad[(size_t)e * kDim + d] * dv;  // dv_c/dx_d
+            for (int d = 0; d < kDim; ++d) g[k][d] += grad[(size_t)e * kDim + d] * dv;  // dv_k/dx_d
         }
       }
       Real nu = nu_;
@@ -103,12 +128,14 @@ class Viscosity : public Part {
     if (cs_ > 0 || lm_ > 0) {
       if (cs_ > 0) out.set("smagorinsky", cs_);
       if (lm_ > 0) out.set("mixing_length", lm_);
+      out.set("free_surface", surface_mps_ ? "mps" : "skip");
       out.set("nu_t_max", nut_run_max_);  // largest eddy viscosity of the run [m^2/s] (steps of this run)
     }
   }
 
  private:
-  Real nu_ = 0, cs_ = 0, lm_ = 0, nut_local_max_ = 0, nut_run_max_ = 0;
+  Real nu_ = 0, cs_ = 0, lm_ = 0, nut_local_max_ = 0, nut_run_max_ = 0, mps_coef_ = 0;
+  bool surface_mps_ = false;
   PhaseId phase_ = 0;
   Stencils st_;
   bool warned_ = false;

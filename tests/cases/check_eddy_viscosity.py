@@ -37,6 +37,22 @@ for key, val, l2 in (("mixing_length", ell, ell * ell), ("smagorinsky", cs, (cs 
                 f"({100 * (v['nu_t_max'] / ref - 1):+.3f} %)")
     r1, r2 = res[(key, 1)], res[(key, 2)]
     t.check(abs(r1 - r2) <= 1e-9 * r1, f"{key}: 1 and 2 ranks agree ({r1:.9e} / {r2:.9e})")
+# free_surface: mps gives the surface particles (flagged from the second step on) the MPS form
+# with nu_t from the first-order gradient: the run goes on, the summary says so, and the largest
+# nu_t stays that of the first step's second-order fit (the first-order value at the top row of
+# this field is lower, not larger).
+text = src.replace("parts:\n", f"parts:\n  viscosity: {{nu: 0.0, mixing_length: {ell}, free_surface: mps}}\n", 1)
+path = os.path.join(a.work, "mps.yaml")
+open(path, "w").write(text)
+for n in (1, 2):
+    out = os.path.join(a.work, f"mps_np{n}")
+    t.run(a, path, n, out, ["--max-steps", "20"])
+    s = t.summary(out)
+    v = s["results"]["viscosity"]
+    t.check(s["status"] == "completed" and v.get("free_surface") == "mps",
+            f"free_surface mps, {n} rank(s): {s['status']}, summary free_surface = {v.get('free_surface')}")
+    t.check(abs(v["nu_t_max"] / res[("mixing_length", n)] - 1) < 0.05,
+            f"free_surface mps, {n} rank(s): nu_t_max {v['nu_t_max']:.5e} within 5 % of the skip run's {res[('mixing_length', n)]:.5e}")
 bad = src.replace("parts:\n", "parts:\n  viscosity: {nu: 0.0, mixing_length: 0.01, smagorinsky: 0.1}\n", 1)
 path = os.path.join(a.work, "both.yaml")
 open(path, "w").write(bad)

@@ -160,6 +160,38 @@ TEST(Pnd, LatticeValueMatchesInteriorParticles) {
   EXPECT_NEAR(n[6 * 12 + 6], lattice_pnd(0.01, 0.021), 1e-12);
 }
 
+// The MPS Laplacian 2 d / (lambda n0) sum_j w (f_j - f_i) of the viscosity part's free-surface
+// form, with lambda n0 = lattice_moment(L0, r_e, 2): exact for x^2 (2), x^2 + y^2 (4) and xy (0)
+// at an interior lattice particle, and its coefficient sum is 2 d / lambda (n_i = n0).
+TEST(Pnd, MpsLaplacianFromLatticeMomentIsExactOnQuadratics) {
+  const double L0 = 0.01, re = 2.1 * L0;
+  ParticleStore ps;
+  test::fill_lattice(ps, 12, 12, L0, 0.0);
+  MirrorPlanes planes;
+  CellGrid grid(Vec{-0.05, -0.05}, Vec{0.2, 0.2}, re);
+  NeighborList nl;
+  build_neighbor_list(ps, grid, planes, re, nl);
+  Stencils st;
+  compute_geometry(ps, nl, planes, re, st);
+  const double coef = 2.0 * kDim / lattice_moment(L0, re, 2);
+  EXPECT_NEAR(lattice_moment(L0, re, 0), lattice_pnd(L0, re), 1e-14);
+  const int i = 6 * 12 + 6;
+  double lxx = 0, lrr = 0, lxy = 0, csum = 0;
+  for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e) {
+    if (!st.valid[e]) continue;
+    const double hx = st.dx[(size_t)e * kDim], hy = st.dx[(size_t)e * kDim + 1];
+    const double c = coef * (re / st.r[e] - 1);
+    lxx += c * hx * hx;
+    lrr += c * (hx * hx + hy * hy);
+    lxy += c * hx * hy;
+    csum += c;
+  }
+  EXPECT_NEAR(lxx, 2.0, 1e-12);
+  EXPECT_NEAR(lrr, 4.0, 1e-12);
+  EXPECT_NEAR(lxy, 0.0, 1e-12);
+  EXPECT_NEAR(csum * lattice_moment(L0, re, 2) / lattice_pnd(L0, re), 2.0 * kDim, 1e-9);
+}
+
 // Angular-gap criterion: on a lattice an interior particle sees 45 deg at most, the top row
 // 180 deg (gap pointing up); with 0.2 L0 perturbation no interior particle reaches 90 deg, and a
 // particle pushed half a spacing above the top row, whose crowded neighbours cover its arc-method

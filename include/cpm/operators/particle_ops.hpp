@@ -10,6 +10,9 @@ namespace cpm {
 void compute_pnd(const NeighborList& nl, const Stencils& st, Real re, std::vector<Real>& pnd);
 // The interior value on an ideal square (cubic) lattice of spacing L0: the reference n0.
 Real lattice_pnd(Real L0, Real re);
+// sum_j r_j^power w_n(r_j) over the same lattice (power 0: n0; power 2: lambda n0 of the MPS
+// Laplacian, lambda = sum r^2 w / sum w).
+Real lattice_moment(Real L0, Real re, int power);
 
 // Density from particle positions by the Voronoi cell: ratio_i = rho_i / rho0 = L0^2 / A_i with
 // A_i the area of i's Voronoi cell among its neighbours within r_e (mirrors and fixed particles
