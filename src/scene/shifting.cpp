@@ -1,9 +1,13 @@
 // Particle shifting (Xu et al. 2009; numerics reference, Section 10):
 //   dr_i = beta rbar_i^2 U_max dt sum_j r_ij / |r_ij|^3,  r_ij = r_i - r_j,
 // mirrors included (they keep particles off the walls), the component along the free-surface
-// normal removed on surface particles (Lind et al. 2012), the shift capped at max_shift L0, and
+// normal removed on surface particles (Lind et al. 2012) and, by default, on the interior
+// particles within r_e of them (along the direction to their surface neighbours: their
+// truncated neighbourhood would push them into the surface layer at every step, which flattened
+// the crest of a travelling solitary wave), the shift capped at max_shift L0, and
 // the velocity carried along by a Taylor step v' = v + (grad v) dr.
 #include <algorithm>
+#include <cmath>
 
 #include "cpm/core/timer.hpp"
 #include "cpm/scene/parts.hpp"
@@ -20,6 +24,15 @@ class Shifting : public Part {
     // Floor of the speed scale U: with U = U_max alone, water at rest gets no shifting, and a
     // disordered start (perturbed lattice) can pair particles up undisturbed.
     min_speed_ = cfg.get_double("min_speed", 0.0, 0.0, 100.0);
+    // The speed scale U: `global` (Xu et al. 2009: U_max of the whole run's last step) or
+    // `local` (the particle's own speed, as in Lind et al. 2012's Fickian form), so that water
+    // the wave has not reached is not shifted at the wave's speed.
+    local_speed_ = cfg.get_string("speed", "global", {"global", "local"}) == "local";
+    // Interior particles with a free-surface neighbour (the band within r_e of the surface):
+    // `tangential` removes the shift's component along the direction to their surface
+    // neighbours, as on the surface particles themselves. Their neighbourhood is truncated on
+    // that side, so the raw shift pushes them towards the surface at every step.
+    band_tangential_ = cfg.get_string("surface_band", "tangential", {"tangential", "free"}) == "tangential";
   }
   const char* name() const override { return "shifting"; }
   unsigned setup(Simulation&) override {
@@ -37,6 +50,7 @@ class Shifting : public Part {
     Real* x = ps.real(ps.pos);
     Real* v = ps.real(ps.vel);
     const std::int64_t* kind = ps.integer(ps.kind);
+    const std::int64_t* sflag = ps.integer(sim.h_surface);  // owned and ghosts (halo-updated)
     const auto& surf = sim.surface();
     const auto& nrm = sim.surface_normal();
     if (correct_) sim.halo().update(ps, {ps.vel}, {}, sim.comm());
@@ -57,12 +71,33 @@ class Shifting : public Part {
       }
       if (m == 0) continue;
       rbar /= m;
+      Real u = umax;
+      if (local_speed_) {
+        Real v2 = 0;
+        for (int d = 0; d < kDim; ++d) v2 += v[(size_t)i * kDim + d] * v[(size_t)i * kDim + d];
+        u = std::max<Real>(std::sqrt(v2), min_speed_);
+      }
       Real dr[kDim];
-      for (int d = 0; d < kDim; ++d) dr[d] = beta_ * rbar * rbar * umax * dt * sum[d];
+      for (int d = 0; d < kDim; ++d) dr[d] = beta_ * rbar * rbar * u * dt * sum[d];
+      Real band_n[kDim] = {};
+      const Real* n_i = nullptr;
       if (surf[i]) {
+        n_i = &nrm[(size_t)i * kDim];
+      } else if (band_tangential_) {
+        Real len2 = 0;
+        for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e)
+          if (st.valid[e] && !nl.mask[e] && sflag[nl.index[e]])
+            for (int d = 0; d < kDim; ++d) band_n[d] += st.dx[(size_t)e * kDim + d];
+        for (int d = 0; d < kDim; ++d) len2 += band_n[d] * band_n[d];
+        if (len2 > 0) {
+          for (int d = 0; d < kDim; ++d) band_n[d] /= std::sqrt(len2);
+          n_i = band_n;
+        }
+      }
+      if (n_i) {
         Real dn = 0;
-        for (int d = 0; d < kDim; ++d) dn += dr[d] * nrm[(size_t)i * kDim + d];
-        for (int d = 0; d < kDim; ++d) dr[d] -= dn * nrm[(size_t)i * kDim + d];
+        for (int d = 0; d < kDim; ++d) dn += dr[d] * n_i[d];
+        for (int d = 0; d < kDim; ++d) dr[d] -= dn * n_i[d];
       }
       Real len = 0;
       for (int d = 0; d < kDim; ++d) len += dr[d] * dr[d];
@@ -91,11 +126,15 @@ class Shifting : public Part {
       v[q] = vnew[q];
     }
   }
-  void finish(Simulation&, Json& out) override { out.set("beta", beta_); }
+  void finish(Simulation&, Json& out) override {
+    out.set("beta", beta_);
+    out.set("speed", local_speed_ ? "local" : "global");
+    out.set("surface_band", band_tangential_ ? "tangential" : "free");
+  }
 
  private:
   Real beta_ = 0.04, max_shift_ = 0.2, min_speed_ = 0;
-  bool correct_ = true;
+  bool correct_ = true, local_speed_ = false, band_tangential_ = false;
   PhaseId phase_ = 0;
 };
 
