@@ -24,6 +24,7 @@ cpm_case(case_order_hydrostatic cases/check_convergence.py --case hydrostatic)
 cpm_case(case_order_dambreak cases/check_convergence.py --case dambreak)
 cpm_case(case_order_standing_wave cases/check_convergence.py --case standing_wave)
 cpm_case(case_order_solitary cases/check_convergence.py --case solitary)
+cpm_case(case_solitary_travel cases/check_solitary_travel.py)
 # Stability suite (issue 5), the short versions of scripts/stability_suite.py.
 cpm_case(case_stability cases/check_stability.py)
 cpm_case(case_eddy_viscosity cases/check_eddy_viscosity.py)

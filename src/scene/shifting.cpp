@@ -1,7 +1,7 @@
 // Particle shifting (Xu et al. 2009; numerics reference, Section 10):
 //   dr_i = beta rbar_i^2 U_max dt sum_j r_ij / |r_ij|^3,  r_ij = r_i - r_j,
 // mirrors included (they keep particles off the walls), the component along the free-surface
-// normal removed on surface particles (Lind et al. 2012) and, by default, on the interior
+// normal removed on surface particles (Lind et al. 2012) and, with surface_band: tangential, on the interior
 // particles within r_e of them (along the direction to their surface neighbours: their
 // truncated neighbourhood would push them into the surface layer at every step, which flattened
 // the crest of a travelling solitary wave), the shift capped at max_shift L0, and
@@ -32,7 +32,7 @@ class Shifting : public Part {
     // `tangential` removes the shift's component along the direction to their surface
     // neighbours, as on the surface particles themselves. Their neighbourhood is truncated on
     // that side, so the raw shift pushes them towards the surface at every step.
-    band_tangential_ = cfg.get_string("surface_band", "tangential", {"tangential", "free"}) == "tangential";
+    band_tangential_ = cfg.get_string("surface_band", "free", {"free", "tangential"}) == "tangential";
   }
   const char* name() const override { return "shifting"; }
   unsigned setup(Simulation&) override {
