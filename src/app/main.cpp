@@ -70,6 +70,13 @@ int main(int argc, char** argv) {
   int pargc = (int)petsc_args.size();
   petsc_args.push_back(nullptr);
   char** pargv = petsc_args.data();
+  // Open MPI's shared-file-pointer component `sm` guards every MPI_File_open (HDF5 output,
+  // checkpoints) with a named POSIX semaphore, /dev/shm/sem.OMPIO_<file basename>. A run killed
+  // while it held one leaves it behind at 0, and the next MPI_File_open of a file of that name on
+  // the node - the restart after the kill, or another job writing fields_00004.h5 - waits on it
+  // for ever (case_stop_and_kill hung so). cpm uses no shared file pointers: leave the component
+  // out unless the user has chosen the sharedfp components.
+  setenv("OMPI_MCA_sharedfp", "^sm", 0);
   PetscInitialize(&pargc, &pargv, nullptr, nullptr);
   PetscLogDefaultBegin();
   int code = kExitOk;

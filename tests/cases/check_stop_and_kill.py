@@ -75,6 +75,26 @@ s = t.summary(out)
 t.check(r.returncode == 5 and ck and s["wall_seconds"] < 4.0 and "wall-clock" in s["status"],
         f"--wall-limit 4: exit {r.returncode}, stopped after {s['wall_seconds']:.2f} s with {len(ck)} checkpoint(s): {s['status'][:60]!r}")
 
+# A stale Open MPI shared-file-pointer semaphore, as a run killed inside MPI_File_open leaves it
+# (/dev/shm/sem.OMPIO_<basename> at 0): the next run writing a file of that name must not wait
+# on it (cpm leaves the sharedfp/sm component out; with it this run hung until the timeout).
+import ctypes  # noqa: E402
+libc = ctypes.CDLL(None, use_errno=True)
+libc.sem_open.restype = ctypes.c_void_p
+sem_name = b"OMPIO_fields_00000.h5.tmp"
+sem = libc.sem_open(sem_name, os.O_CREAT, 0o644, 0)
+if sem and sem != ctypes.c_void_p(-1).value:
+    out = os.path.join(a.work, "stale_semaphore")
+    shutil.rmtree(out, ignore_errors=True)
+    try:  # a hang fails the test at the timeout (the harness says so); the semaphore goes anyway
+        r = t.run(a, yaml, 2, out, ["--max-steps", "3"], expect_code=None, timeout=120)
+    finally:
+        libc.sem_unlink(sem_name)
+    t.check(r.returncode == 0 and os.path.exists(os.path.join(out, "fields", "fields_00000.h5")),
+            f"stale sharedfp semaphore /dev/shm/sem.{sem_name.decode()}: run writes its fields (exit {r.returncode})")
+else:
+    t.check(False, f"could not create the stale semaphore (errno {ctypes.get_errno()})")
+
 # SIGKILL at several moments.
 for k, delay in enumerate((0.0, 0.4, 0.9, 1.5, 2.2)):
     out = os.path.join(a.work, f"kill_{k}")
