@@ -1,11 +1,11 @@
 // Particle shifting (Xu et al. 2009; numerics reference, Section 10):
 //   dr_i = beta rbar_i^2 U_max dt sum_j r_ij / |r_ij|^3,  r_ij = r_i - r_j,
 // mirrors included (they keep particles off the walls), the component along the free-surface
-// normal removed on surface particles (Lind et al. 2012) and, with surface_band: tangential, on the interior
-// particles within r_e of them (along the direction to their surface neighbours: their
-// truncated neighbourhood would push them into the surface layer at every step, which flattened
-// the crest of a travelling solitary wave), the shift capped at max_shift L0, and
-// the velocity carried along by a Taylor step v' = v + (grad v) dr.
+// normal removed on surface particles (Lind et al. 2012) and, with surface_band: tangential,
+// on the interior particles within r_e of them (along the direction to their surface
+// neighbours: their truncated neighbourhood pushes them into the surface layer at every step,
+// which flattened the crest of a travelling solitary wave), the shift capped at max_shift L0,
+// and the velocity carried along by a Taylor step v' = v + (grad v) dr.
 #include <algorithm>
 #include <cmath>
 
