@@ -10,7 +10,7 @@ void compute_pnd(const NeighborList& nl, const Stencils& st, Real re, std::vecto
   for (int i = 0; i < nl.n_local(); ++i) {
     Real s = 0;
     for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e)
-      if (st.valid[e]) s += re / st.r[e] - 1;
+      if (st.valid[e]) s += pnd_kernel(st.r[e], re);
     pnd[i] = s;
   }
 }
@@ -65,7 +65,7 @@ Real lattice_moment(Real L0, Real re, int power) {
       for (int c = zl; c <= zh; ++c) {
         if (a == 0 && b == 0 && c == 0) continue;
         Real r = L0 * std::sqrt((Real)(a * a + b * b + c * c));
-        if (r < re) s += std::pow(r, power) * (re / r - 1);
+        if (r < re) s += std::pow(r, power) * pnd_kernel(r, re);
       }
   return s;
 }

@@ -86,7 +86,7 @@ class Viscosity : public Part {
           sim.walls().image_velocity(nl.mask[e], vj, img);
           vj = img;
         }
-        const Real c = mps ? mps_coef_ * (re / st_.r[e] - 1) : st_.lap[e];
+        const Real c = mps ? mps_coef_ * pnd_kernel(st_.r[e], re) : st_.lap[e];
         for (int k = 0; k < kDim; ++k) {
           const Real dv = vj[k] - v[(size_t)i * kDim + k];
           lap[k] += c * dv;

@@ -8,6 +8,8 @@ namespace cpm {
 // Particle-number density n_i = sum_{j != i, r_ij < r_e} w_n(r_ij) with the MPS kernel
 // w_n = r_e / r - 1, mirrors included (numerics reference, Section 1). Not collective.
 void compute_pnd(const NeighborList& nl, const Stencils& st, Real re, std::vector<Real>& pnd);
+// The MPS kernel w_n(r) = r_e / r - 1 of the PND, the lattice sums and the MPS Laplacian.
+inline Real pnd_kernel(Real r, Real re) { return re / r - 1; }
 // The interior value on an ideal square (cubic) lattice of spacing L0: the reference n0.
 Real lattice_pnd(Real L0, Real re);
 // sum_j r_j^power w_n(r_j) over the same lattice (power 0: n0; power 2: lambda n0 of the MPS
