@@ -25,6 +25,7 @@ cpm_case(case_order_dambreak cases/check_convergence.py --case dambreak)
 cpm_case(case_order_standing_wave cases/check_convergence.py --case standing_wave)
 cpm_case(case_order_solitary cases/check_convergence.py --case solitary)
 cpm_case(case_solitary_travel cases/check_solitary_travel.py)
+cpm_case(case_rank_independence cases/check_rank_independence.py)
 # Stability suite (issue 5), the short versions of scripts/stability_suite.py.
 cpm_case(case_stability cases/check_stability.py)
 cpm_case(case_eddy_viscosity cases/check_eddy_viscosity.py)
