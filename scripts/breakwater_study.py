@@ -45,6 +45,8 @@ def main():
                 text = open(src).read()
                 if a.spacing:
                     text = text.replace("spacing: 0.005}", f"spacing: {a.spacing}}}")
+                    # the shifting coefficient follows the spacing (beta / L0 = 2 per m, docs/input.md)
+                    text = text.replace("shifting: {beta: 0.01,", f"shifting: {{beta: {2.0 * a.spacing:g},")
                 if a.end:
                     text = text.replace("time: {end: 5.0,", f"time: {{end: {a.end},")
                 open(path, "w").write(text)

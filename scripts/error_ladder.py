@@ -105,6 +105,7 @@ class Case:
     quick = []         # the ctest's small ladder
     ranks = [1]
     dt_keys = ("dt", "dt_max")  # scaled with L0 (the step follows the spacing)
+    beta_scales = False  # parts.shifting.beta scaled with L0 (beta / L0 fixed, docs/input.md)
     expect = {}        # measure -> the least observed order the method should give (ctest)
 
     def text(self, L0):
@@ -115,6 +116,9 @@ class Case:
             m = re.search(rf"\b{key}:\s*([0-9.eE+-]+)", out)
             if m:
                 out = out[:m.start(1)] + repr(float(m.group(1)) * L0 / base) + out[m.end(1):]
+        m = re.search(r"\bbeta:\s*([0-9.eE+-]+)", out) if self.beta_scales else None
+        if m:
+            out = out[:m.start(1)] + repr(float(m.group(1)) * L0 / base) + out[m.end(1):]
         out = out.replace("reference: data/", "reference: " + os.path.join(ROOT, "input", "data") + "/")
         return out + "output: {log_interval: 0}\n" if "output:" not in out else \
             re.sub(r"output:\s*\{[^}]*\}", "output: {log_interval: 0}", out)
@@ -251,6 +255,7 @@ class Breakwater(Case):
     quick = [0.01]
     ranks = [2]
     dt_keys = ()  # adaptive (Courant 0.25, dt_max 1e-3)
+    beta_scales = True
     KT, KR = 0.926, 0.177
 
     def measure(self, out, s, L0):

@@ -4,10 +4,9 @@ cpm_case(case_inputs_smoke cases/check_inputs_smoke.py)
 cpm_case(case_hydrostatic cases/check_hydrostatic.py)
 cpm_case(case_dambreak cases/check_dambreak.py)
 cpm_case(case_flume_flat cases/check_flume_flat.py)
-# The flume cases run to their end but do not yet meet issue 3's figures (flat flume, L0 = 5 mm:
-# crest 0.93 H at 10 h and 0.88 H at 20 h, celerity -2.05 %; breakwater at 10 mm: K_T 98.7 %, see
-# docs/validation.md): slow and known-failing until then.
-set_tests_properties(case_flume_flat PROPERTIES LABELS "case;slow")
+# The long flat flume (40 h, ~16 min at 2 ranks) and the coarse breakwater case at 1 and 2 ranks
+# to 5 s (~45 min) are slow tests (CPM_SLOW=1 scripts/run_tests.sh); the breakwater's K_T does not
+# yet meet issue 3's figures (docs/validation.md).
 cpm_case(case_flume_flat_long cases/check_flume_flat.py --variant long)
 set_tests_properties(case_flume_flat_long PROPERTIES LABELS "case;slow")
 cpm_case(case_solitary_coarse cases/check_solitary_coarse.py)

@@ -20,7 +20,7 @@ parts:
     blocks:
       - {name: breakwater, x: 0.0, width: 0.10, height: 0.12}
   viscosity: {nu: 1.0e-6}
-  shifting: {beta: 0.02}
+  shifting: {beta: 0.01, surface_band: tangential}   # beta / L0 = 2 per m (docs/input.md, parts.shifting)
   collision: {distance: 0.6, restitution: 0.2}
   gauges:
     still_water_level: 0.14

@@ -1,7 +1,10 @@
 """Solitary wave from the Goring paddle in a flat flume (h = 0.14 m, H = 0.07 m, L0 = 0.005 m):
 crest height within 6 % of H at every gauge, the height lost between 20 h and 40 h below 3 %
 (the solver's own dissipation; long variant), celerity between gauges within 2 % of
-sqrt(g (h + H_measured))."""
+sqrt(g (h + H_measured)). With the flume inputs' shifting of session 11 ({beta: 0.01,
+surface_band: tangential}) the long variant gives 0.987 / 0.959 / 0.950 H at 10 / 20 / 40 h,
+0.96 % lost and celerity -1.84 / -1.41 %; with the old {beta: 0.02} 0.928 / 0.876 / 0.826 H
+(5.7 %) and -2.05 % failed."""
 import math
 import os
 import sys
