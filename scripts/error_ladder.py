@@ -112,13 +112,10 @@ class Case:
         src = open(os.path.join(ROOT, self.yaml)).read()
         base = float(re.search(r"spacing:\s*([0-9.eE+-]+)", src).group(1))
         out = re.sub(r"spacing:\s*[0-9.eE+-]+", f"spacing: {L0!r}", src, count=1)
-        for key in self.dt_keys:
+        for key in self.dt_keys + (("beta",) if self.beta_scales else ()):
             m = re.search(rf"\b{key}:\s*([0-9.eE+-]+)", out)
             if m:
                 out = out[:m.start(1)] + repr(float(m.group(1)) * L0 / base) + out[m.end(1):]
-        m = re.search(r"\bbeta:\s*([0-9.eE+-]+)", out) if self.beta_scales else None
-        if m:
-            out = out[:m.start(1)] + repr(float(m.group(1)) * L0 / base) + out[m.end(1):]
         out = out.replace("reference: data/", "reference: " + os.path.join(ROOT, "input", "data") + "/")
         return out + "output: {log_interval: 0}\n" if "output:" not in out else \
             re.sub(r"output:\s*\{[^}]*\}", "output: {log_interval: 0}", out)
