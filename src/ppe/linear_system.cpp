@@ -38,7 +38,7 @@ struct LinearSystem::Impl {
 // rtol 1e-12, not 1e-8: the AMG hierarchy depends on the partition, so two rank counts solve
 // to different answers within rtol, and a breaking wave amplifies that. At 1e-8 the 10 mm
 // breakwater gave K_T 98.7 % at 1 rank and 107.0 % at 2 (gauges parting from t = 2.4 s); at
-// 1e-12 98.287 % at both (parting from t = 2.9 s), for 1.6 times the iterations and 13 % more
+// 1e-12 98.287 % at both (parting from t = 2.9 s), for 1.6 times the iterations and 5-13 % more
 // wall time (docs/validation.md, session 11).
 std::vector<std::pair<std::string, std::string>> LinearSystem::default_options() {
   return {{"ksp_type", "gmres"},
