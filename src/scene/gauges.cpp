@@ -155,6 +155,13 @@ class Gauges : public Part {
     const double tol = 1.5 * std::max<double>(interval_, 1e-9);
     const bool edge = !std::isnan(tr) && (tr - (ti + refl_lo_) < tol || (ti + refl_hi_) - tr < tol);
     out.set("reflected_crest_at_window_edge", edge);
+    // The record must reach the window's end, or the reflected crest may still be to come.
+    const bool short_record = std::isnan(ti) || ti + refl_hi_ > tmax + tol;
+    out.set("reflection_window_beyond_record", short_record);
+    if (short_record)
+      log_info("cpm: warning: gauges: the record ends at t = %.3f s, before the end of the reflection window "
+               "(incident crest + %.2f s): K_R is not meaningful; run longer or move transmission.reflection_window",
+               tmax, refl_hi_);
     if (edge)
       log_info("cpm: warning: gauges: the largest value in the reflection window [%.2f, %.2f] s lies on its edge "
                "(%+.3f s): no reflected crest there, K_R is not meaningful; widen or move transmission.reflection_window",
