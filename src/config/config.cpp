@@ -203,6 +203,7 @@ std::vector<double> Config::get_double_list(const std::string& key,
       } catch (const YAML::Exception&) {
         fail(key, "must be a list of numbers");
       }
+      if (!std::isfinite(v.back())) fail(key, "must be a list of finite numbers (no .nan or .inf)");
     }
   }
   YAML::Node out(YAML::NodeType::Sequence);

@@ -167,17 +167,18 @@ std::unique_ptr<Simulation> build_scene(Config& cfg, MPI_Comm comm, const std::s
     Block b;
     b.lo = fc.require_vec("lo");
     b.hi = fc.require_vec("hi");
-    read_initial(fc, b, norm(p.gravity), L0);
-    const Real crest = b.init == Block::Init::Standing ? 1.5 * std::fabs(b.cosine.amplitude)
-                       : b.init == Block::Init::Solitary ? b.solitary->eta(0) : 0;
-    if (b.hi[1] + crest > dhi[1]) fc.fail("initial", "the initial wave reaches above the domain box");
-    fc.finish();
+    // The block's own extent first: the initial wave's ranges are taken from its depth.
     for (int d = 0; d < kDim; ++d) {
       if (b.hi[d] <= b.lo[d]) fc.fail("hi", "must be above lo in every component");
       if (b.lo[d] < dlo[d] || b.hi[d] > dhi[d]) fc.fail("lo", "the fluid block lies (partly) outside the domain box");
       Real cells = (b.hi[d] - b.lo[d]) / L0;
       if (cells < 3) fc.fail("hi", "the spacing is too coarse for this block: fewer than 3 particles across");
     }
+    read_initial(fc, b, norm(p.gravity), L0);
+    const Real crest = b.init == Block::Init::Standing ? 1.5 * std::fabs(b.cosine.amplitude)
+                       : b.init == Block::Init::Solitary ? b.solitary->eta(0) : 0;
+    if (b.hi[1] + crest > dhi[1]) fc.fail("initial", "the initial wave reaches above the domain box");
+    fc.finish();
     for (auto& o : blocks) {
       bool overlap = true;
       for (int d = 0; d < kDim; ++d) overlap = overlap && b.lo[d] < o.hi[d] && o.lo[d] < b.hi[d];

@@ -33,7 +33,7 @@ class Wavemaker : public Part {
     key_ = cfg.full_key("wall");
     h_ = cfg.require_double("depth", 1e-4, 100.0);
     H_ = cfg.require_double("height", 1e-5, 100.0);
-    if (H_ / h_ > 0.8) cfg.fail("height", "H/h must stay below 0.8 (the largest solitary wave is H/h = 0.83)");
+    if (H_ / h_ > 0.8) cfg.fail("height", "H/h must be at most 0.8 (the largest solitary wave is H/h = 0.83)");
     t0_ = cfg.get_double("start_time", 0.0, 0.0, 1e6);
     profile_ = cfg.get_string("profile", "kdv", {"kdv", "rayleigh"});
     interval_ = cfg.get_double("force_interval", 0.002, 0.0, 1e3);
