@@ -114,10 +114,17 @@ int main(int argc, char** argv) {
     if (sim) write_summary(*sim, run, wall_time() - t0, std::string("failed: ") + e.what());
     code = kExitRunFailure;
   } catch (const StopRequested& s) {
-    if (world_rank() == 0)
-      std::fprintf(stderr, "cpm: stopped (%s) at t = %.6f s, step %ld; continue with --restart %s\n", s.reason.c_str(),
-                   sim->time(), sim->step_count(), s.checkpoint.c_str());
-    write_summary(*sim, run, wall_time() - t0, "stopped: " + s.reason + "; checkpoint " + s.checkpoint);
+    // A signal during the set-up stops the run before build_scene has returned: no simulation
+    // to summarise then, but the checkpoint of step 0 is written.
+    if (world_rank() == 0) {
+      if (sim)
+        std::fprintf(stderr, "cpm: stopped (%s) at t = %.6f s, step %ld; continue with --restart %s\n",
+                     s.reason.c_str(), sim->time(), sim->step_count(), s.checkpoint.c_str());
+      else
+        std::fprintf(stderr, "cpm: stopped (%s) during the set-up; continue with --restart %s\n", s.reason.c_str(),
+                     s.checkpoint.c_str());
+    }
+    if (sim) write_summary(*sim, run, wall_time() - t0, "stopped: " + s.reason + "; checkpoint " + s.checkpoint);
     code = kExitCheckpointed;
   } catch (const std::exception& e) {
     // An internal error (PETSc, MPI, memory) may have hit one rank only: abort them all.

@@ -307,10 +307,10 @@ void Config::expect_keys(const std::vector<std::string>& keys) {
   finish();
 }
 
-Config load_config(const std::string& file, MPI_Comm comm, std::string* text_out) {
+bool read_shared_text(const std::string& file, MPI_Comm comm, std::string& text) {
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
-  std::string text;
+  text.clear();
   int ok = 1;
   if (rank == 0) {
     std::ifstream in(file);
@@ -323,11 +323,18 @@ Config load_config(const std::string& file, MPI_Comm comm, std::string* text_out
     }
   }
   MPI_Bcast(&ok, 1, MPI_INT, 0, comm);
-  if (!ok) throw InputError(file + ": cannot open the input file (does it exist and is it readable?)");
+  if (!ok) return false;
   long n = (long)text.size();
   MPI_Bcast(&n, 1, MPI_LONG, 0, comm);
   text.resize(n);
   MPI_Bcast(text.data(), (int)n, MPI_CHAR, 0, comm);
+  return true;
+}
+
+Config load_config(const std::string& file, MPI_Comm comm, std::string* text_out) {
+  std::string text;
+  if (!read_shared_text(file, comm, text))
+    throw InputError(file + ": cannot open the input file (does it exist and is it readable?)");
   if (text_out) *text_out = text;
   YAML::Node root;
   try {

@@ -1,5 +1,6 @@
 #include "cpm/core/series_file.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -25,7 +26,9 @@ bool SeriesFile::open(const std::string& path, const std::string& header, double
           char* end = nullptr;
           double t = std::strtod(line.c_str(), &end);
           const bool data = end != line.c_str() && (*end == ',' || *end == '\0');
-          if (!data || t <= restart_time + 1e-9) out << line << "\n";
+          // Times are printed with 9 decimals or 9 significant digits: the checkpoint step's own
+          // row may read up to 5e-9 |t| later than restart_time, and the next row is a step away.
+          if (!data || t <= restart_time + 1e-9 + 1e-8 * std::fabs(restart_time)) out << line << "\n";
         }
       }
       std::rename(tmp.c_str(), path.c_str());

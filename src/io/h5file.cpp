@@ -3,16 +3,21 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "cpm/core/error.hpp"
+
 namespace cpm {
 
 namespace {
-void check(herr_t e, const std::string& what) {
-  if (e < 0) throw std::runtime_error("HDF5 error: " + what);
+// Collective: an HDF5 call of a parallel file may fail on one rank only (a full disk); every rank
+// then throws together, so that none is left in the next collective call and the file's
+// destructor closes it on all of them.
+void check(herr_t e, const std::string& what, MPI_Comm comm) {
+  if (any_rank(e < 0, comm)) throw std::runtime_error("HDF5 error: " + what);
 }
 
 // Collective transfer of rows [first, first + n) between a dataset and a contiguous buffer.
 void transfer_rows(hid_t dset, hid_t fspace, int rank_ds, hid_t type, long first, long n, int ncomp,
-                   void* buf, bool write, const std::string& name) {
+                   void* buf, bool write, const std::string& name, MPI_Comm comm) {
   hsize_t start[2] = {(hsize_t)first, 0}, count[2] = {(hsize_t)n, (hsize_t)ncomp};
   hid_t mspace = H5Screate_simple(rank_ds, count, nullptr);
   if (n > 0) {
@@ -24,7 +29,7 @@ void transfer_rows(hid_t dset, hid_t fspace, int rank_ds, hid_t type, long first
   hid_t dxpl = H5Pcreate(H5P_DATASET_XFER);
   H5Pset_dxpl_mpio(dxpl, H5FD_MPIO_COLLECTIVE);
   herr_t e = write ? H5Dwrite(dset, type, mspace, fspace, dxpl, buf) : H5Dread(dset, type, mspace, fspace, dxpl, buf);
-  check(e, (write ? "writing " : "reading ") + name);
+  check(e, (write ? "writing " : "reading ") + name, comm);
   H5Pclose(dxpl);
   H5Sclose(mspace);
 }
@@ -40,7 +45,10 @@ H5File::H5File(const std::string& path, Mode mode, MPI_Comm comm)
   else
     file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl);
   H5Pclose(fapl);
-  if (file_ < 0) throw std::runtime_error("cannot " + std::string(mode == Mode::Write ? "create " : "open ") + path);
+  if (any_rank(file_ < 0, comm)) {
+    file_ = -1;  // not closed: a close on the ranks that did open it alone would not return
+    throw std::runtime_error("cannot " + std::string(mode == Mode::Write ? "create " : "open ") + path);
+  }
 }
 
 H5File::~H5File() {
@@ -49,10 +57,18 @@ H5File::~H5File() {
 
 void H5File::close() {
   if (file_ < 0) return;
-  H5Fflush(file_, H5F_SCOPE_GLOBAL);
-  H5Fclose(file_);
+  const herr_t flushed = H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  const herr_t closed = H5Fclose(file_);
   file_ = -1;
   if (mode_ == Mode::Write) {
+    // The metadata goes out at the close: a file whose flush or close failed on any rank is
+    // incomplete, and is not renamed over (or taken for) a good one.
+    if (any_rank(flushed < 0 || closed < 0, comm_)) {
+      int rank;
+      MPI_Comm_rank(comm_, &rank);
+      if (rank == 0) std::remove(tmp_.c_str());
+      throw std::runtime_error("HDF5: cannot complete " + tmp_ + " (flush or close failed; disk full?)");
+    }
     MPI_Barrier(comm_);
     int rank;
     MPI_Comm_rank(comm_, &rank);
@@ -74,8 +90,8 @@ void H5File::write_any(const std::string& name, hid_t type, const void* data, lo
   const int rank_ds = ncomp == 1 ? 1 : 2;
   hid_t fspace = H5Screate_simple(rank_ds, dims, nullptr);
   hid_t dset = H5Dcreate2(file_, name.c_str(), type, fspace, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  if (dset < 0) throw std::runtime_error("HDF5: cannot create dataset " + name);
-  transfer_rows(dset, fspace, rank_ds, type, off, n_local, ncomp, const_cast<void*>(data), true, name);
+  check(dset < 0 ? -1 : 0, "cannot create dataset " + name, comm_);
+  transfer_rows(dset, fspace, rank_ds, type, off, n_local, ncomp, const_cast<void*>(data), true, name, comm_);
   H5Sclose(fspace);
   H5Dclose(dset);
 }
@@ -93,7 +109,7 @@ void H5File::attr(const std::string& name, const std::vector<double>& v) {
   hsize_t n = v.size();
   hid_t sp = n ? H5Screate_simple(1, &n, nullptr) : H5Screate(H5S_NULL);
   hid_t a = H5Acreate2(file_, name.c_str(), H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, H5P_DEFAULT);
-  if (n) check(H5Awrite(a, H5T_NATIVE_DOUBLE, v.data()), "attribute " + name);
+  if (n) check(H5Awrite(a, H5T_NATIVE_DOUBLE, v.data()), "attribute " + name, comm_);
   H5Aclose(a);
   H5Sclose(sp);
 }
@@ -103,7 +119,7 @@ void H5File::attr(const std::string& name, const std::string& v) {
   H5Tset_size(t, v.size() + 1);
   hid_t sp = H5Screate(H5S_SCALAR);
   hid_t a = H5Acreate2(file_, name.c_str(), t, sp, H5P_DEFAULT, H5P_DEFAULT);
-  check(H5Awrite(a, t, v.c_str()), "attribute " + name);
+  check(H5Awrite(a, t, v.c_str()), "attribute " + name, comm_);
   H5Aclose(a);
   H5Sclose(sp);
   H5Tclose(t);
@@ -134,11 +150,12 @@ int H5File::columns(const std::string& name) const {
 }
 
 namespace {
-void read_rows(hid_t file, const std::string& name, hid_t type, long first, long n, int ncomp, void* out) {
+void read_rows(hid_t file, const std::string& name, hid_t type, long first, long n, int ncomp, void* out,
+               MPI_Comm comm) {
   hid_t d = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
   if (d < 0) throw std::runtime_error("HDF5: no dataset " + name);
   hid_t fs = H5Dget_space(d);
-  transfer_rows(d, fs, H5Sget_simple_extent_ndims(fs), type, first, n, ncomp, out, false, name);
+  transfer_rows(d, fs, H5Sget_simple_extent_ndims(fs), type, first, n, ncomp, out, false, name, comm);
   H5Sclose(fs);
   H5Dclose(d);
 }
@@ -146,14 +163,14 @@ void read_rows(hid_t file, const std::string& name, hid_t type, long first, long
 
 std::vector<double> H5File::read_real(const std::string& name, long first, long n, int ncomp) const {
   std::vector<double> v((size_t)n * ncomp + 1);
-  read_rows(file_, name, H5T_NATIVE_DOUBLE, first, n, ncomp, v.data());
+  read_rows(file_, name, H5T_NATIVE_DOUBLE, first, n, ncomp, v.data(), comm_);
   v.resize((size_t)n * ncomp);
   return v;
 }
 
 std::vector<std::int64_t> H5File::read_int(const std::string& name, long first, long n) const {
   std::vector<std::int64_t> v((size_t)n + 1);
-  read_rows(file_, name, H5T_NATIVE_INT64, first, n, 1, v.data());
+  read_rows(file_, name, H5T_NATIVE_INT64, first, n, 1, v.data(), comm_);
   v.resize(n);
   return v;
 }

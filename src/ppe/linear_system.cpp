@@ -1,5 +1,7 @@
 #include "cpm/ppe/linear_system.hpp"
 
+#include "cpm/core/error.hpp"
+
 #include <petscksp.h>
 
 #include <stdexcept>
@@ -100,7 +102,10 @@ void LinearSystem::set_pattern(int n_rows_local, const std::vector<std::int64_t>
   CPM_PETSC(MatSetType(m.A, MATAIJ));
   std::vector<PetscInt> r(rows.begin(), rows.end()), c(cols.begin(), cols.end());
   CPM_PETSC(MatSetPreallocationCOO(m.A, (PetscCount)r.size(), r.data(), c.data()));
-  if (n_rows_local != m.n_local) {
+  // Collective: the vectors and the KSP are PETSc objects of the whole communicator, so they are
+  // made anew on every rank when any rank's row count changed (at 3 ranks or more one rank's
+  // count may change while another's does not).
+  if (any_rank(n_rows_local != m.n_local, m.comm)) {
     if (m.b) VecDestroy(&m.b);
     if (m.x) VecDestroy(&m.x);
     if (m.x0) VecDestroy(&m.x0);

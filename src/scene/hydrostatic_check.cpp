@@ -32,6 +32,13 @@ class HydrostaticCheck : public Part {
     const Real* p = ps.real(sim.h_pressure);
     const auto& surf = sim.surface();
     const auto& nrm = sim.surface_normal();
+    // No step in this invocation (a restart at the end time): no free-surface flags to use.
+    int have = surf.size() >= (size_t)ps.n_local() && nrm.size() >= (size_t)ps.n_local() * kDim, all = 0;
+    MPI_Allreduce(&have, &all, 1, MPI_INT, MPI_MIN, sim.comm());
+    if (!all) {
+      log_info("cpm: hydrostatic check: skipped (no step in this invocation, so no free-surface flags)");
+      return;
+    }
     const Real g = norm(sim.params().gravity), rho = sim.params().rho;
     double top[2] = {0, 0};
     for (int i = 0; i < ps.n_local(); ++i)

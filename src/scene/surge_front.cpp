@@ -26,8 +26,9 @@ class SurgeFront : public Part {
     if (!ref.empty()) {
       std::string path = ref;
       if (!ref.empty() && ref[0] != '/' && !ctx.input_dir.empty()) path = ctx.input_dir + "/" + ref;
-      std::ifstream in(path);
-      if (!in) cfg.fail("reference", "cannot open reference file '" + path + "'");
+      std::string text;  // read on rank 0 and broadcast: every rank fails together or none
+      if (!read_shared_text(path, ctx.comm, text)) cfg.fail("reference", "cannot open reference file '" + path + "'");
+      std::istringstream in(text);
       std::string line;
       while (std::getline(in, line)) {
         if (line.empty() || line[0] == '#') continue;

@@ -224,7 +224,7 @@ std::unique_ptr<Simulation> build_scene(Config& cfg, MPI_Comm comm, const std::s
   sim->set_ppe_options(cfg.free_map("ppe"));
 
   // Parts the scene lists, in the order of the registry, each built only when named.
-  PartContext ctx{sim->params(), run, std::filesystem::path(cfg.file()).parent_path().string()};
+  PartContext ctx{sim->params(), run, std::filesystem::path(cfg.file()).parent_path().string(), comm};
   Config parts = cfg.child("parts");
   for (auto& entry : builtin_parts()) {
     parts.allow(entry.name);

@@ -61,6 +61,7 @@ class Wavemaker : public Part {
   void save_state(Simulation&, PartState& s) const override {
     s["work"] = {work_, last_t_, last_power_, next_};
     s["push_work"] = {push_work_};
+    s["peak_force"] = {peak_force_};
   }
   void restore_state(Simulation&, const PartState& s) override {
     auto it = s.find("work");
@@ -71,6 +72,8 @@ class Wavemaker : public Part {
     next_ = it->second[3];
     auto pw = s.find("push_work");
     if (pw != s.end() && pw->second.size() == 1) push_work_ = pw->second[0];
+    auto pf = s.find("peak_force");
+    if (pf != s.end() && pf->second.size() == 1) peak_force_ = pf->second[0];
   }
   void post_step(Simulation& sim) override {
     Real disp, vel, acc;

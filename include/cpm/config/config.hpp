@@ -78,4 +78,7 @@ class Config {
 // unparsable file throws InputError on every rank.
 Config load_config(const std::string& file, MPI_Comm comm, std::string* text = nullptr);
 
+// Collective: rank 0 reads the whole file and broadcasts it; false on every rank if it cannot.
+bool read_shared_text(const std::string& file, MPI_Comm comm, std::string& text);
+
 }  // namespace cpm

@@ -8,6 +8,8 @@
 #include "cpm/scene/scene.hpp"
 #include "cpm/stepper/part.hpp"
 
+#include <mpi.h>
+
 namespace cpm {
 
 // Context a part's factory may read while the scene is being built.
@@ -15,6 +17,7 @@ struct PartContext {
   const StepParams& params;
   const RunSettings& run;
   std::string input_dir;  // folder of the YAML file: relative paths are taken from here
+  MPI_Comm comm = MPI_COMM_WORLD;  // the run's communicator (files a part reads: read_shared_text)
 };
 
 using PartFactory = std::function<std::unique_ptr<Part>(Config&, const PartContext&)>;
