@@ -62,18 +62,14 @@ void H5File::close() {
   file_ = -1;
   if (mode_ == Mode::Write) {
     // The metadata goes out at the close: a file whose flush or close failed on any rank is
-    // incomplete, and is not renamed over (or taken for) a good one.
-    if (any_rank(flushed < 0 || closed < 0, comm_)) {
-      int rank;
-      MPI_Comm_rank(comm_, &rank);
-      if (rank == 0) std::remove(tmp_.c_str());
-      throw std::runtime_error("HDF5: cannot complete " + tmp_ + " (flush or close failed; disk full?)");
-    }
-    MPI_Barrier(comm_);
+    // incomplete, and is not renamed over (or taken for) a good one. The reduction also waits
+    // for every rank's close before rank 0 renames.
+    const bool failed = any_rank(flushed < 0 || closed < 0, comm_);
     int rank;
     MPI_Comm_rank(comm_, &rank);
     int ok = 1;
-    if (rank == 0) ok = std::rename(tmp_.c_str(), path_.c_str()) == 0;
+    if (rank == 0) ok = failed ? (std::remove(tmp_.c_str()), 0) : std::rename(tmp_.c_str(), path_.c_str()) == 0;
+    if (failed) throw std::runtime_error("HDF5: cannot complete " + tmp_ + " (flush or close failed; disk full?)");
     MPI_Bcast(&ok, 1, MPI_INT, 0, comm_);
     if (!ok) throw std::runtime_error("cannot rename " + tmp_ + " to " + path_);
   }
