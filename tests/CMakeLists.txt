@@ -52,6 +52,8 @@ endif()
 
 cpm_unit(test_goring)
 cpm_mpi_test(test_goring 1)
+cpm_unit(test_output_files)
+cpm_mpi_test(test_output_files 1)
 
 # Post-processing scripts checked on synthetic outputs whose answer is known.
 add_test(NAME script_gauge_crests

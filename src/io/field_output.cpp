@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cpm/core/timer.hpp"
+#include "cpm/core/series_file.hpp"
 #include "cpm/io/h5file.hpp"
 #include "cpm/io/outputs.hpp"
 #include "cpm/stepper/simulation.hpp"
@@ -158,12 +159,7 @@ class FieldOutput : public Part {
       x << "   </Grid>\n";
     }
     x << "  </Grid>\n </Domain>\n</Xdmf>\n";
-    const std::string path = dir_ + "/fields.xdmf", tmp = path + ".tmp";
-    {
-      std::ofstream f(tmp);
-      f << x.str();
-    }
-    std::rename(tmp.c_str(), path.c_str());
+    write_file_atomically(dir_ + "/fields.xdmf", x.str());
   }
 };
 

@@ -3,6 +3,7 @@
 #include <fstream>
 
 #include "cpm/core/log.hpp"
+#include "cpm/core/series_file.hpp"
 #include "cpm/core/timer.hpp"
 
 namespace cpm {
@@ -14,13 +15,9 @@ void write_used_config(const Config& cfg, const RunSettings& run, MPI_Comm comm)
   YAML::Emitter em;
   em.SetDoublePrecision(12);
   em << cfg.used();
-  std::string tmp = run.output_dir + "/used_config.yaml.tmp";
-  {
-    std::ofstream f(tmp);
-    f << "# cpm: the configuration of this run, defaults filled in (input: " << run.input_file << ")\n";
-    f << em.c_str() << "\n";
-  }
-  std::rename(tmp.c_str(), (run.output_dir + "/used_config.yaml").c_str());
+  write_file_atomically(run.output_dir + "/used_config.yaml",
+                        "# cpm: the configuration of this run, defaults filled in (input: " + run.input_file + ")\n" +
+                            em.c_str() + "\n");
 }
 
 void write_summary(Simulation& sim, const RunSettings& run, double wall_seconds, const std::string& status) {
@@ -78,12 +75,7 @@ void write_summary(Simulation& sim, const RunSettings& run, double wall_seconds,
   for (auto& o : sim.ppe_options()) opts.set(o.first, o.second);
   js.set("ppe_options", opts);
   js.set("results", parts);
-  std::string tmp = run.output_dir + "/summary.json.tmp";
-  {
-    std::ofstream f(tmp);
-    f << js.str() << "\n";
-  }
-  std::rename(tmp.c_str(), (run.output_dir + "/summary.json").c_str());
+  write_file_atomically(run.output_dir + "/summary.json", js.str() + "\n");
 
   std::printf("\n== cpm benchmark ==\nparticles %ld  ranks %d  steps %ld  wall %.3f s\n", n, size, steps, wall_seconds);
   std::printf("seconds per step %.5f  microseconds per particle-step %.3f  KSP iterations/step %.1f\n",

@@ -1,4 +1,7 @@
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 
 #include "cpm/core/error.hpp"
@@ -240,8 +243,32 @@ std::unique_ptr<Simulation> build_scene(Config& cfg, MPI_Comm comm, const std::s
   if (hooks.add_parts) hooks.add_parts(*sim, cfg, run);
   cfg.finish();
 
-  if (rank == 0) std::filesystem::create_directories(run.output_dir);
-  MPI_Barrier(comm);
+  {
+    // Rank 0 makes the folder and checks that it can write there; every rank learns the outcome
+    // (a filesystem error on rank 0 alone would otherwise abort the run as an internal error).
+    std::string why;
+    if (rank == 0) {
+      std::error_code ec;
+      std::filesystem::create_directories(run.output_dir, ec);
+      if (ec) {
+        why = ec.message();
+      } else {
+        const std::string probe = run.output_dir + "/.cpm_write_test";
+        std::FILE* f = std::fopen(probe.c_str(), "w");
+        if (!f) why = std::strerror(errno);
+        else { std::fclose(f); std::remove(probe.c_str()); }
+      }
+    }
+    long len = (long)why.size();
+    MPI_Bcast(&len, 1, MPI_LONG, 0, comm);
+    if (len > 0) {
+      why.resize(len);
+      MPI_Bcast(why.data(), (int)len, MPI_CHAR, 0, comm);
+      throw InputError(cfg.file(), "output.dir",
+                       "cannot write the output folder '" + run.output_dir + "' (" + why +
+                           "); choose another (--output DIR or output.dir)");
+    }
+  }
   // Particles: each rank generates every lattice point and keeps those with id % size == rank;
   // the first partition then sends them to the owners of their cells. A restart reads them.
   ParticleStore& ps = sim->particles();

@@ -4,6 +4,7 @@
 //   v^{k+1} = v* - dt grad p / rho0,  r^{k+1} = r^k + (v^k + v^{k+1}) dt / 2
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -343,11 +344,10 @@ void Simulation::solve_pressure() {
   }
   if (!stats_.solve.converged()) {
     // The failed system itself, for `cpm_ppe_replay` (try other -ppe_ solver options on it).
-    ppe_->dump(out_dir_ + "/failed_ppe.petsc");
+    const std::string where = dump_failed_ppe();
     ++ksp_failures_;
     fail("pressure solver did not converge (KSP reason " + stats_.solve.reason_text + ", " +
-             std::to_string(stats_.solve.iterations) + " iterations; system in " + out_dir_ +
-             "/failed_ppe.petsc)", {});
+             std::to_string(stats_.solve.iterations) + " iterations; " + where + ")", {});
   }
   int k = 0;
   for (int i = 0; i < n; ++i) {
@@ -370,10 +370,10 @@ void Simulation::solve_pressure() {
     const SolveInfo qi = ppe_->solve(qsol_);
     stats_.solve.iterations += qi.iterations;
     if (!qi.converged()) {
-      ppe_->dump(out_dir_ + "/failed_ppe.petsc");
+      const std::string where = dump_failed_ppe();
       ++ksp_failures_;
       fail("density-correction solve did not converge (KSP reason " + qi.reason_text + ", " +
-               std::to_string(qi.iterations) + " iterations; system in " + out_dir_ + "/failed_ppe.petsc)", {});
+               std::to_string(qi.iterations) + " iterations; " + where + ")", {});
     }
   }
   k = 0;
@@ -500,6 +500,23 @@ Real Simulation::lap_diag(int i) const {
   return s * p_.L0 * p_.L0;
 }
 
+std::string Simulation::dump_failed_ppe() {
+  const std::string path = out_dir_ + "/failed_ppe.petsc";
+  // Rank 0 writes the binary file: find out on all ranks whether it can, so that a full or
+  // unwritable folder costs the dump, not the diagnosis (PETSc's open would fail on rank 0 only).
+  int rank = 0, ok = 0;
+  MPI_Comm_rank(comm_, &rank);
+  if (rank == 0) {
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    ok = f != nullptr;
+    if (f) std::fclose(f);
+  }
+  MPI_Bcast(&ok, 1, MPI_INT, 0, comm_);
+  if (!ok) return "the system could not be written to " + path;
+  ppe_->dump(path);
+  return "system in " + path;
+}
+
 void Simulation::fail(const std::string& what, const std::vector<int>& bad_local) {
   // Collective: every rank arrives here together (decided by a reduction).
   int rank;
@@ -540,7 +557,12 @@ void Simulation::fail(const std::string& what, const std::vector<int>& bad_local
           << x[(size_t)i * kDim + 1] << "))";
     }
   }
-  msg << "; last good state in " << out_dir_ << "/failure_state.rank*.csv";
+  out.close();
+  const bool dumped = !any_rank(!out, comm_);  // a full or unwritable folder: say so, not where
+  if (dumped)
+    msg << "; last good state in " << out_dir_ << "/failure_state.rank*.csv";
+  else
+    msg << "; the last good state could not be written to " << out_dir_ << "/failure_state.rank*.csv";
   // Rank 0 may not hold a bad particle: let the lowest rank that does tell its example.
   int who = bad_local.empty() ? 1 << 30 : rank, first = 0;
   MPI_Allreduce(&who, &first, 1, MPI_INT, MPI_MIN, comm_);

@@ -16,4 +16,17 @@ for path, expect in cases:
         ok = (r.returncode == 2 and len(lines) == 1 and expect in lines[0] and path in lines[0])
         t.check(ok, f"{os.path.basename(path)} at {ranks} rank(s): exit {r.returncode}, "
                     f"message {lines[0] if lines else r.stderr.strip()[:200]!r}")
+# A good input whose output folder cannot be made (its parent is a regular file): exit 2, one
+# line naming the input, the key and the folder, at 1 and 2 ranks (not an internal error, exit 4).
+good = os.path.join(t.ROOT, "tests", "cases", "hydrostatic.yaml")
+blocker = os.path.join(a.work, "a_file")
+open(blocker, "w").write("not a folder\n")
+bad_out = os.path.join(blocker, "out")
+for ranks in (1, 2):
+    r = t.run(a, good, ranks, bad_out, expect_code=None)
+    lines = [l for l in r.stderr.splitlines() if l.startswith("cpm:")]
+    ok = (r.returncode == 2 and len(lines) == 1 and good in lines[0] and "output.dir" in lines[0]
+          and bad_out in lines[0])
+    t.check(ok, f"unwritable output folder at {ranks} rank(s): exit {r.returncode}, "
+                f"message {lines[0] if lines else r.stderr.strip()[:200]!r}")
 t.done()

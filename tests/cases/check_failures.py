@@ -38,4 +38,21 @@ for name, text, extra, expect in cases:
             t.check(r.stdout.count("retrying with dt") == 2, f"nan_retry: {r.stdout.count('retrying with dt')} retries logged")
         s = t.summary(out)
         t.check(s["status"].startswith("failed"), f"{name}: summary status {s['status'][:60]!r}")
+
+# The same solver failure where the dumps cannot be written (a folder in the way of
+# failed_ppe.petsc and of rank 0's failure_state file): still exit 3 with the KSP diagnosis, which
+# says what could not be written (before, rank 0's failed open of the PETSc file aborted the run
+# as an internal error, exit 4).
+out = os.path.join(a.work, "solver_blocked")
+for ranks in (1, 2):
+    shutil.rmtree(out, ignore_errors=True)
+    os.makedirs(os.path.join(out, "failed_ppe.petsc"))
+    os.makedirs(os.path.join(out, "failure_state.rank0.csv"))
+    r = t.run(a, variant("solver", base), ranks, out, cases[2][2], expect_code=None)
+    lines = [l for l in r.stderr.splitlines() if l.startswith("cpm: run failed")]
+    ok = (r.returncode == 3 and len(lines) == 1 and cases[2][3] in lines[0]
+          and "the system could not be written to" in lines[0]
+          and "the last good state could not be written" in lines[0])
+    t.check(ok, f"solver failure, dumps blocked, at {ranks} rank(s): exit {r.returncode}, "
+                f"{lines[0] if lines else r.stderr[-300:]!r}")
 t.done()

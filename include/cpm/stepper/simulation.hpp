@@ -215,6 +215,9 @@ class Simulation {
   void correct_and_move();
   void check_health();
   [[noreturn]] void fail(const std::string& what, const std::vector<int>& bad_local);
+  // Writes the failed pressure system to <output>/failed_ppe.petsc (collective) and returns the
+  // words for the diagnosis: where it is, or why it could not be written.
+  std::string dump_failed_ppe();
 };
 
 }  // namespace cpm
