@@ -4,6 +4,10 @@ finer copy of each with --spacing), collects K_T and K_R, writes study.csv and d
 against breakwater height for both widths (the paper's Figure 9).
 
   scripts/breakwater_study.py [--ranks 2] [--spacing 0.0025] [--end 4.0] [--out output/table2] [--plot-only]
+                              [--cases 3 4 5 6]
+
+--cases runs only those cases; the others are read from the run folders already in --out
+(e.g. a case run earlier, or copied there from another run of the same input).
 """
 import argparse
 import csv
@@ -29,6 +33,8 @@ def main():
     ap.add_argument("--end", type=float, default=None,
                     help="end time [s] (default: the inputs' 5 s; K_T and K_R need about 4 s: the E1 crest at 1.84 s plus the 2 s reflection window)")
     ap.add_argument("--plot-only", action="store_true")
+    ap.add_argument("--cases", type=int, nargs="+", default=None,
+                    help="run only these cases (1-6); the others must already have a run folder in --out")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     env = dict(os.environ)
@@ -38,7 +44,7 @@ def main():
     for n, width, height in CASES:
         src = os.path.join(ROOT, "input", "table2", f"case{n}.yaml")
         run_dir = os.path.join(a.out, f"case{n}")
-        if not a.plot_only:
+        if not a.plot_only and (a.cases is None or n in a.cases):
             path = src
             if a.spacing or a.end:
                 path = os.path.join(a.out, f"case{n}.yaml")
@@ -53,7 +59,10 @@ def main():
             print(f"case {n}: a = {width} m, b = {height} m", flush=True)
             subprocess.run(["mpirun", "-n", str(a.ranks), a.cpm, path, "--output", run_dir], check=True, env=env,
                            stdout=subprocess.DEVNULL)
-        g = json.load(open(os.path.join(run_dir, "summary.json")))["results"]["gauges"]
+        summ = os.path.join(run_dir, "summary.json")
+        if not os.path.exists(summ):
+            raise SystemExit(f"breakwater_study.py: case {n}: no {summ} (run it: leave out --plot-only / --cases)")
+        g = json.load(open(summ))["results"]["gauges"]
         rows.append({"case": n, "width": width, "height": height, "K_T": g["K_T"], "K_R": g["K_R"],
                      "H_incident": g["H_incident"]})
     with open(os.path.join(a.out, "study.csv"), "w", newline="") as f:
