@@ -26,6 +26,14 @@ static std::string fresh_dir(const std::string& name) {
   return d;
 }
 
+// A fresh series with rows t = 0, 0.1, ..., 0.4 (value k at row k).
+static void write_five_rows(const std::string& path, const std::string& header) {
+  SeriesFile f;
+  ASSERT_TRUE(f.open(path, header, -1));
+  for (int k = 0; k <= 4; ++k) std::fprintf(f.get(), "%.9f,%d\n", 0.1 * k, k);
+  f.flush();
+}
+
 TEST(OutputFiles, AtomicWriteReplacesAndKeepsOldOnFailure) {
   const std::string d = fresh_dir("atomic"), path = d + "/summary.json";
   ASSERT_TRUE(write_file_atomically(path, "old\n"));
@@ -42,12 +50,7 @@ TEST(OutputFiles, AtomicWriteReplacesAndKeepsOldOnFailure) {
 
 TEST(OutputFiles, SeriesRestartTruncatesAfterRestartTime) {
   const std::string d = fresh_dir("series"), path = d + "/gauges.csv";
-  {
-    SeriesFile f;
-    ASSERT_TRUE(f.open(path, "# head\ntime,E1\n", -1));
-    for (int k = 0; k <= 4; ++k) std::fprintf(f.get(), "%.9f,%d\n", 0.1 * k, k);
-    f.flush();
-  }
+  write_five_rows(path, "# head\ntime,E1\n");
   {
     SeriesFile f;  // restart from t = 0.2: rows after it belong to the lost part of the old run
     ASSERT_TRUE(f.open(path, "# head\ntime,E1\n", 0.2));
@@ -60,11 +63,7 @@ TEST(OutputFiles, SeriesRestartTruncatesAfterRestartTime) {
 
 TEST(OutputFiles, SeriesRestartThatCannotRewriteKeepsTheRows) {
   const std::string d = fresh_dir("series_fail"), path = d + "/gauges.csv";
-  {
-    SeriesFile f;
-    ASSERT_TRUE(f.open(path, "time,E1\n", -1));
-    for (int k = 0; k <= 4; ++k) std::fprintf(f.get(), "%.9f,%d\n", 0.1 * k, k);
-  }
+  write_five_rows(path, "time,E1\n");
   const std::string before = slurp(path);
   fs::create_directories(path + ".tmp");
   SeriesFile f;
