@@ -1,9 +1,12 @@
 // Wave gauges: free-surface elevation eta(t) at fixed x (Ren et al. 2019, E1-E3), and the
 // transmission and reflection coefficients from them (numerics reference, Section 8).
-// eta at x_g: the weighted mean height of upward-facing free-surface fluid particles within
-// 1.5 L0 of x_g (weights 1 - |x - x_g| / 1.5 L0), plus L0/2 (the particle centre lies half a
-// spacing below the surface it represents), minus the still-water level. NaN where no surface
-// particle is near (a dry gauge).
+// eta at x_g: the height of the top of the water there (operators/surface_gauge.hpp): the
+// weighted mean height (weights 1 - |x - x_g| / 1.5 L0) of the upward-facing free-surface fluid
+// particles with at least `min_neighbors` neighbours within 1.5 L0 of x_g that lie within
+// `top_band` L0 below the highest of them, plus L0/2 (the particle centre lies half a spacing
+// below the surface it represents), minus the still-water level. The band leaves out the floor
+// of an air void under the top surface; the neighbour count, isolated splash particles. NaN
+// where no such particle is near (a dry gauge).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +14,7 @@
 #include "cpm/core/error.hpp"
 #include "cpm/core/series_file.hpp"
 #include "cpm/core/log.hpp"
+#include "cpm/operators/surface_gauge.hpp"
 #include "cpm/scene/parts.hpp"
 #include "cpm/stepper/simulation.hpp"
 
@@ -21,6 +25,8 @@ class Gauges : public Part {
   Gauges(Config& cfg, const PartContext& ctx) : path_(ctx.run.output_dir + "/gauges.csv") {
     swl_ = cfg.require_double("still_water_level");
     interval_ = cfg.get_double("interval", 0.005, 0.0, 1e3);
+    top_band_ = cfg.get_double("top_band", 1.5, 0.0, 1e6);
+    min_nb_ = (int)cfg.get_int("min_neighbors", 5, 0, 1000);
     for (auto& g : cfg.child_list("points")) {
       names_.push_back(g.require_string("name"));
       xs_.push_back(g.require_double("x"));
@@ -73,23 +79,18 @@ class Gauges : public Part {
     const std::int64_t* kind = ps.integer(ps.kind);
     const auto& surf = sim.surface();
     const auto& nrm = sim.surface_normal();
+    const auto& n_valid = sim.stencils().n_valid;
     const Real L0 = sim.params().L0, win = 1.5 * L0;
-    const size_t ng = xs_.size();
-    std::vector<double> acc(2 * ng, 0.0), glob(2 * ng);
-    for (int i = 0; i < ps.n_local(); ++i) {
-      if (kind[i] != (int)Kind::Fluid || !surf[i] || nrm[(size_t)i * kDim + 1] < 0.3) continue;
-      for (size_t g = 0; g < ng; ++g) {
-        Real d = std::fabs(x[(size_t)i * kDim] - xs_[g]);
-        if (d >= win) continue;
-        Real w = 1 - d / win;
-        acc[2 * g] += w * x[(size_t)i * kDim + 1];
-        acc[2 * g + 1] += w;
-      }
+    const int n = std::min<int>(ps.n_local(), (int)std::min(surf.size(), n_valid.size()));
+    std::vector<Real> pts;
+    for (int i = 0; i < n; ++i) {
+      if (kind[i] != (int)Kind::Fluid || !surf[i] || nrm[(size_t)i * kDim + 1] < 0.3 || n_valid[i] < min_nb_) continue;
+      pts.push_back(x[(size_t)i * kDim]);
+      pts.push_back(x[(size_t)i * kDim + 1]);
     }
-    MPI_Allreduce(acc.data(), glob.data(), (int)acc.size(), MPI_DOUBLE, MPI_SUM, sim.comm());
-    std::vector<double> eta(ng);
-    for (size_t g = 0; g < ng; ++g)
-      eta[g] = glob[2 * g + 1] > 0 ? glob[2 * g] / glob[2 * g + 1] + 0.5 * L0 - swl_ : NAN;
+    std::vector<double> eta;
+    surface_top_heights(pts, xs_, win, top_band_ * L0, sim.comm(), eta);
+    for (double& e : eta) e += 0.5 * L0 - swl_;
     times_.push_back(sim.time());
     series_.push_back(eta);
     if (rank_ == 0 && f_) {
@@ -177,7 +178,8 @@ class Gauges : public Part {
 
  private:
   std::string path_;
-  Real swl_ = 0, interval_ = 0, next_ = 0, refl_lo_ = 0.4, refl_hi_ = 2.0;
+  Real swl_ = 0, interval_ = 0, next_ = 0, refl_lo_ = 0.4, refl_hi_ = 2.0, top_band_ = 1.5;
+  int min_nb_ = 5;
   std::vector<std::string> names_;
   std::vector<Real> xs_;
   int incident_ = -1, transmitted_ = -1, rank_ = 0;
