@@ -83,6 +83,9 @@ CASES = [
             "dam break, Courant {}"),
     Case("stiff_viscous", "input/stability/stiff_viscous.yaml", 0.1143, 0.0,
          short_edits=[end_time("0.1")], note="nu = 0.02 m^2/s: the explicit viscous limit binds"),
+    Case("stiff_viscous_implicit", "input/stability/stiff_viscous.yaml", 0.1143, 0.0,
+         edits=[(r"viscosity:\s*\{nu:\s*0\.02\}", "viscosity: {nu: 0.02, implicit: true}")],
+         short_edits=[end_time("0.1")], note="the same, the viscous term implicit: no limit, dt from the Courant number"),
     Case("splash", "input/stability/splash.yaml", 0.4, 0.0,
          short_edits=[end_time("0.5")], note="isolated droplets falling on still water"),
     Case("steep_solitary_0.6", "input/stability/steep_solitary.yaml", 0.14, 0.0,
@@ -184,6 +187,8 @@ def checks_for(case, r):
                 f"energy created beyond the work in {r['energy_created']:.2e} rho g h^3"))
     if case.name == "stiff_viscous":
         out.append((r["viscous_warning"] == 1, "the viscous-limit warning was given"))
+    if case.name == "stiff_viscous_implicit":
+        out.append((r["viscous_warning"] == 0, "no viscous-limit warning (the term is implicit)"))
     out += case.checks(r)
     return out
 

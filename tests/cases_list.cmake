@@ -28,3 +28,4 @@ cpm_case(case_rank_independence cases/check_rank_independence.py)
 # Stability suite (issue 5), the short versions of scripts/stability_suite.py.
 cpm_case(case_stability cases/check_stability.py)
 cpm_case(case_eddy_viscosity cases/check_eddy_viscosity.py)
+cpm_case(case_implicit_viscosity cases/check_implicit_viscosity.py)

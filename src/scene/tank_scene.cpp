@@ -15,7 +15,8 @@ namespace {
 // A water block; its top may carry an initial wave (fluid[].initial).
 struct Block {
   Vec lo, hi;
-  enum class Init { Still, Standing, Solitary } init = Init::Still;
+  enum class Init { Still, Standing, Solitary, BoxVortex } init = Init::Still;
+  Real vortex_speed = 0;
   CosineSurface cosine;
   std::shared_ptr<GrimshawSolitary> solitary;
   Real crest_x = 0;
@@ -26,11 +27,11 @@ struct Block {
   }
 };
 
-// fluid[].initial: {type: still | standing_wave | solitary, ...}.
+// fluid[].initial: {type: still | standing_wave | solitary | box_vortex, ...}.
 void read_initial(Config& fc, Block& b, Real g, Real L0) {
   if (!fc.has("initial")) return;
   Config ic = fc.child("initial");
-  const std::string type = ic.get_string("type", "still", {"still", "standing_wave", "solitary"});
+  const std::string type = ic.get_string("type", "still", {"still", "standing_wave", "solitary", "box_vortex"});
   const Real depth = b.hi[1] - b.lo[1];
   if (type == "standing_wave") {
     // A flat lattice with the velocity of the linear standing wave at its zero crossing:
@@ -48,6 +49,12 @@ void read_initial(Config& fc, Block& b, Real g, Real L0) {
     const Real H = ic.require_double("height", 1e-6, 0.8 * depth);
     b.crest_x = ic.require_double("crest_x", -1e6, 1e6);
     b.solitary = std::make_shared<GrimshawSolitary>(depth, H, g);
+  } else if (type == "box_vortex") {
+    // The slowest Stokes eigenmode of a closed W x H box with free-slip walls, psi = (U / k)
+    // sin(pi x' / W) sin(pi y' / H): vorticity proportional to psi, so it is also an exact
+    // Navier-Stokes solution, decaying as exp(-nu pi^2 (1/W^2 + 1/H^2) t) (viscous tests).
+    b.init = Block::Init::BoxVortex;
+    b.vortex_speed = ic.require_double("speed", -100.0, 100.0);
   }
   ic.finish();
 }
@@ -309,6 +316,12 @@ std::unique_ptr<Simulation> build_scene(Config& cfg, MPI_Comm comm, const std::s
           v = b.solitary->v(x - b.crest_x, y - b.lo[1]);
         } else if (b.init == Block::Init::Standing) {
           b.cosine.velocity(x, y - b.lo[1], u, v);
+        } else if (b.init == Block::Init::BoxVortex) {
+          // u = d psi / dy, v = -d psi / dx with psi = (U / kx) sin(kx x') sin(ky y'): |u| <= U.
+          const Real W = b.hi[0] - b.lo[0], H = b.hi[1] - b.lo[1], kx = M_PI / W, ky = M_PI / H;
+          const Real xp = x - b.lo[0], yp = y - b.lo[1];
+          u = b.vortex_speed * (ky / kx) * std::sin(kx * xp) * std::cos(ky * yp);
+          v = -b.vortex_speed * std::cos(kx * xp) * std::sin(ky * yp);
         }
         if (perturb > 0) {
           x += perturb * L0 * hashed_uniform(gid, 0, seed);
