@@ -13,7 +13,8 @@ import cpmtest as t
 a = t.args(["--variant"])
 name = "flume_flat_long.yaml" if a.variant == "long" else "flume_flat.yaml"
 out = os.path.join(a.work, "run")
-t.run(a, t.case(name), 2, out)
+# the long variant takes about 17 min at 2 ranks: past the default 900 s limit
+t.run(a, t.case(name), 2, out, timeout=3600)
 s = t.summary(out)
 cr = s["results"]["gauges"]["crests"]
 H, h, g = 0.07, 0.14, 9.81

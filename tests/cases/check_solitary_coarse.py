@@ -8,7 +8,8 @@ a = t.args()
 res = {}
 for ranks in (1, 2):
     out = os.path.join(a.work, f"np{ranks}")
-    t.run(a, os.path.join(t.ROOT, "input", "solitary_coarse.yaml"), ranks, out)
+    # about 55 min at 1 rank and 25 min at 2 on this machine: the default 900 s limit stopped it
+    t.run(a, os.path.join(t.ROOT, "input", "solitary_coarse.yaml"), ranks, out, timeout=3 * 3600)
     s = t.summary(out)
     g = s["results"]["gauges"]
     res[ranks] = g
