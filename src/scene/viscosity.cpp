@@ -20,8 +20,9 @@
 // v^k) and skipped particles (identity rows), one distributed 2-unknowns-per-particle PETSc
 // system under the options prefix "visc_" (GMRES with block Jacobi / ILU(0): the matrix is the
 // identity plus dt nu L, 8 times cheaper per solve than BoomerAMG on the box vortex at 40 times
-// the explicit limit, 13 iterations), its pattern set at each neighbour rebuild. The step then owes nothing to the explicit limit L0^2 / (4 nu): the term
-// is returned to the predictor as the acceleration (v* - v^k - dt a_i) / dt.
+// the explicit limit, 13 iterations), its pattern set at each neighbour rebuild. The step then
+// owes nothing to the explicit limit L0^2 / (4 nu): the term is returned to the predictor as the
+// acceleration (v* - v^k - dt a_i) / dt.
 #include <mpi.h>
 
 #include <algorithm>
@@ -110,7 +111,7 @@ class Viscosity : public Part {
         const Real c = mps ? mps_coef_ * pnd_kernel(st_.r[e], re) : st_.lap[e];
         for (int k = 0; k < kDim; ++k) {
           const Real dv = vj[k] - v[(size_t)i * kDim + k];
-          lap[k] += c * dv;
+          if (!implicit_) lap[k] += c * dv;  // implicit: the solve applies the coefficients
           if (eddy)
             for (int d = 0; d < kDim; ++d) g[k][d] += grad[(size_t)e * kDim + d] * dv;  // dv_k/dx_d
         }
