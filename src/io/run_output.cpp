@@ -54,6 +54,7 @@ void write_summary(Simulation& sim, const RunSettings& run, double wall_seconds,
   js.set("neighbour_rebuilds", sim.n_rebuilds());
   js.set("wall_crossings", sim.total_wall_crossings());
   js.set("wls_fallbacks", sim.total_fallbacks());
+  js.set("enclosed_surface_particle_steps", sim.total_enclosed());
   js.set("dt_reductions", sim.dt_reductions());
   js.set("ksp_failures", sim.ksp_failures());
   js.set("parts", sim.part_names());

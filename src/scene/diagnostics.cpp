@@ -29,7 +29,7 @@ class Diagnostics : public Part {
     if (rank_ == 0)
       f_.open(path_, "time,step,dt,kinetic_energy,potential_energy,volume_error,n_surface,"
                      "ksp_iterations,ksp_residual,vmax,wls_fallbacks,wall_crossings,min_distance,pnd_drift,"
-                     "dt_reductions,ksp_failures,pressure_noise,density_drift\n", sim.restart_time());
+                     "dt_reductions,ksp_failures,pressure_noise,density_drift,enclosed_surface,void_cells\n", sim.restart_time());
     return kPostStep;
   }
   void save_state(Simulation& sim, PartState& s) const override {
@@ -86,11 +86,11 @@ class Diagnostics : public Part {
     write_budget(sim, ge[0] + ge[1]);  // collective; the energy is rank 0's
     if (rank_ != 0 || !f_) return;
     const StepStats& s = sim.last_stats();
-    std::fprintf(f_.get(), "%.9g,%ld,%.6g,%.9g,%.9g,%.6g,%ld,%d,%.4g,%.6g,%ld,%ld,%.4g,%.4g,%ld,%ld,%.6g,%.4g\n", sim.time(),
+    std::fprintf(f_.get(), "%.9g,%ld,%.6g,%.9g,%.9g,%.6g,%ld,%d,%.4g,%.6g,%ld,%ld,%.4g,%.4g,%ld,%ld,%.6g,%.4g,%ld,%ld\n", sim.time(),
                  sim.step_count(), sim.dt(), ge[0], ge[1], s.volume_error, s.n_surface, s.solve.iterations,
                  s.solve.residual, s.vmax, s.n_fallback, s.wall_crossings, grmin / sim.params().L0,
                  gdrift[1] > 0 ? gdrift[0] / gdrift[1] : 0.0, sim.dt_reductions(), sim.ksp_failures(),
-                 gnoise[1] > 0 ? std::sqrt(gnoise[0] / gnoise[1]) : 0.0, gdrift[1] > 0 ? gdrift[2] / gdrift[1] : 0.0);
+                 gnoise[1] > 0 ? std::sqrt(gnoise[0] / gnoise[1]) : 0.0, gdrift[1] > 0 ? gdrift[2] / gdrift[1] : 0.0, s.n_enclosed, s.void_cells);
     f_.flush();
   }
 

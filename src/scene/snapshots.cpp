@@ -11,6 +11,12 @@
 
 namespace cpm {
 
+// 1: free surface; 2: the rim of an enclosed void, solved as interior (cpm.enclosed_voids: close).
+static int surface_code(const Simulation& sim, int i) {
+  if (sim.surface()[i]) return 1;
+  return (size_t)i < sim.enclosed().size() && sim.enclosed()[i] ? 2 : 0;
+}
+
 class Snapshots : public Part {
  public:
   Snapshots(Config& cfg, const PartContext& ctx) : dir_(ctx.run.output_dir) {
@@ -43,7 +49,7 @@ class Snapshots : public Part {
       const Real* xi = &x[(size_t)i * kDim];
       if (xi[0] < lo_[0] || xi[0] > hi_[0] || xi[1] < lo_[1] || xi[1] > hi_[1]) continue;
       rows.insert(rows.end(), {xi[0], xi[1], v[(size_t)i * kDim], v[(size_t)i * kDim + 1], p[i], vort[i],
-                               (double)sim.surface()[i], (double)ps.integer(ps.kind)[i]});
+                               (double)surface_code(sim, i), (double)ps.integer(ps.kind)[i]});
     }
     int rank, size;
     MPI_Comm_rank(sim.comm(), &rank);

@@ -255,8 +255,32 @@ void Simulation::evaluate_at_current_positions() {
       ++loc[2];
     }
   }
+  if (voids_) {
+    // cpm.enclosed_voids: close. A hole inside the water that no path of empty space connects
+    // to the atmosphere is no free surface: its rim particles solve the PPE like interior ones
+    // (the density term then closes the hole) instead of holding it open at p = 0.
+    const int n = ps_.n_local();
+    std::vector<char> cand((size_t)n, 0);
+    for (int i = 0; i < n; ++i) cand[i] = surface_[i] && !st_.fallback[i] && kind[i] == (int)Kind::Fluid;
+    stats_.void_cells = voids_->find(comm_, n, ps_.real(ps_.pos), walls_.planes(), p_.L0, p_.re, cand, enclosed_);
+    for (int i = 0; i < n; ++i) {
+      if (!enclosed_[i]) continue;
+      surface_[i] = 0;
+      sf[i] = 0;
+      normal_[(size_t)i * kDim] = normal_[(size_t)i * kDim + 1] = 0;
+      --loc[0];
+      ++loc[2];
+      ++stats_.n_enclosed;
+      vol += std::fabs(pnd_[i] - n0_) / n0_;
+    }
+  }
   long glob[3];
   MPI_Allreduce(loc, glob, 3, MPI_LONG, MPI_SUM, comm_);
+  if (voids_) {
+    long e = stats_.n_enclosed;
+    MPI_Allreduce(&e, &stats_.n_enclosed, 1, MPI_LONG, MPI_SUM, comm_);
+    enclosed_total_ += stats_.n_enclosed;
+  }
   double gvol = 0;
   MPI_Allreduce(&vol, &gvol, 1, MPI_DOUBLE, MPI_SUM, comm_);
   stats_.n_surface = glob[0];

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cpm/bc/walls.hpp"
+#include "cpm/operators/enclosed_voids.hpp"
 #include "cpm/operators/particle_ops.hpp"
 #include "cpm/parallel/halo.hpp"
 #include "cpm/ppe/linear_system.hpp"
@@ -42,6 +43,9 @@ struct StepParams {
   // the MPS kernel (the paper's), or the Voronoi cell L0^2/A (deformation-exact, unbiased).
   enum class DensityMeasure { Pnd, Voronoi } density_measure = DensityMeasure::Voronoi;
   bool clamp_negative_pressure = true;
+  // Rim particles of holes inside the water that do not reach the atmosphere: free surface
+  // (p = 0, the arc method's answer) or interior (closed; EnclosedVoids).
+  bool close_enclosed_voids = false;
   bool first_order_surface_gradient = true;
   Real wall_min_distance = 0;  // [m]
   // Time step: fixed dt, or Courant-limited min(dt_max, courant * L0 / v_max).
@@ -59,6 +63,8 @@ struct StepStats {
   SolveInfo solve;
   long n_surface = 0;    // global
   long n_fallback = 0;   // global, WLS fallbacks this step
+  long n_enclosed = 0;   // global: surface particles of enclosed voids made interior (cpm.enclosed_voids)
+  long void_cells = 0;   // global: enclosed-void cells of the occupancy grid (cpm.enclosed_voids)
   long wall_crossings = 0, wall_pushes = 0;
   Real vmax = 0;
   Real volume_error = 0;
@@ -106,6 +112,9 @@ class Simulation {
   // stale after a rebuild (read the free_surface particle field across steps).
   const std::vector<char>& surface() const { return surface_; }
   const std::vector<Real>& surface_normal() const { return normal_; }
+  // Per owned particle (same order as surface()): 1 where the arc method's surface particle was
+  // made interior as the rim of an enclosed void (cpm.enclosed_voids: close); empty otherwise.
+  const std::vector<char>& enclosed() const { return enclosed_; }
   const std::vector<Real>& pnd() const { return pnd_; }
   // Density deficit of this step's evaluation, per owned particle: A/A0 - 1 with the Voronoi
   // measure, 1 - n/n0 with the PND; empty with the divergence source.
@@ -119,6 +128,8 @@ class Simulation {
   double seconds_stepping() const { return seconds_stepping_; }
   long total_wall_crossings() const { return crossings_total_; }
   long total_fallbacks() const { return fallback_total_; }
+  // Particle-steps on which a surface particle of an enclosed void was made interior.
+  long total_enclosed() const { return enclosed_total_; }
   long dt_reductions() const { return dt_reductions_; }
   // Pressure solves that did not converge (each one fails its step; time.retries may redo it).
   long ksp_failures() const { return ksp_failures_; }
@@ -178,7 +189,8 @@ class Simulation {
   long step_ = 0;
   Real n0_ = 0;
   StepStats stats_;
-  long ksp_total_ = 0, n_rebuilds_ = 0, crossings_total_ = 0, fallback_total_ = 0;
+  long ksp_total_ = 0, n_rebuilds_ = 0, crossings_total_ = 0, fallback_total_ = 0, enclosed_total_ = 0;
+  std::unique_ptr<EnclosedVoids> voids_;  // only with cpm.enclosed_voids: close
   double seconds_stepping_ = 0;
   long dt_reductions_ = 0, first_step_ = 0, ksp_failures_ = 0;
   bool failed_ = false;
@@ -192,7 +204,7 @@ class Simulation {
   std::vector<Real> dens_;  // density deficit (rho0 - rho*) / rho0 per owned particle (density term)
   std::vector<Real> pos_build_, pos_old_, vel_old_, pnd_, normal_, acc_, shift_;
   std::vector<Real> wall_disp_build_;
-  std::vector<char> surface_;
+  std::vector<char> surface_, enclosed_;
   std::vector<int> coo_slot_;           // per neighbour entry: slot in COO values, -1 if none
   std::vector<int> coo_diag_;           // per owned fluid particle: diagonal slot
   std::vector<double> coo_values_, rhs_, psol_, rhs_q_, qsol_;
