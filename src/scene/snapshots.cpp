@@ -11,10 +11,11 @@
 
 namespace cpm {
 
-// 1: free surface; 2: the rim of an enclosed void, solved as interior (cpm.enclosed_voids: close).
+// 1: free surface; 2: the rim of an enclosed void (cpm.enclosed_voids: report, still p = 0; close,
+// solved as interior).
 static int surface_code(const Simulation& sim, int i) {
-  if (sim.surface()[i]) return 1;
-  return (size_t)i < sim.enclosed().size() && sim.enclosed()[i] ? 2 : 0;
+  if ((size_t)i < sim.enclosed().size() && sim.enclosed()[i]) return 2;
+  return sim.surface()[i] ? 1 : 0;
 }
 
 class Snapshots : public Part {

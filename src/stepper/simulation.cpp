@@ -19,7 +19,7 @@ Simulation::Simulation(MPI_Comm comm, const StepParams& p) : comm_(comm), p_(p) 
   if (p_.pnd_term == StepParams::PndTerm::Position && p_.source == StepParams::Source::Mixed && p_.gamma > 0)
     h_qcorr = ps_.add_real("pnd_correction", 1, true);
   ps_.set_halo_real(ps_.vel, true);  // image v* of a ghost source uses its v^k
-  if (p_.close_enclosed_voids) voids_ = std::make_unique<EnclosedVoids>();
+  if (p_.find_enclosed_voids) voids_ = std::make_unique<EnclosedVoids>();
   ph_migrate_ = register_phase("migrate");
   ph_halo_ = register_phase("halo");
   ph_neigh_ = register_phase("neighbours");

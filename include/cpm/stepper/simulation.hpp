@@ -43,9 +43,10 @@ struct StepParams {
   // the MPS kernel (the paper's), or the Voronoi cell L0^2/A (deformation-exact, unbiased).
   enum class DensityMeasure { Pnd, Voronoi } density_measure = DensityMeasure::Voronoi;
   bool clamp_negative_pressure = true;
-  // Rim particles of holes inside the water that do not reach the atmosphere: free surface
-  // (p = 0, the arc method's answer) or interior (closed; EnclosedVoids).
-  bool close_enclosed_voids = false;
+  // Holes inside the water that reach neither the atmosphere nor a wall (EnclosedVoids): found
+  // and counted (report), and their rims solved as interior particles (close) instead of free
+  // surface with p = 0 (the arc method's answer, and what report keeps).
+  bool find_enclosed_voids = false, close_enclosed_voids = false;
   bool first_order_surface_gradient = true;
   Real wall_min_distance = 0;  // [m]
   // Time step: fixed dt, or Courant-limited min(dt_max, courant * L0 / v_max).
@@ -63,7 +64,7 @@ struct StepStats {
   SolveInfo solve;
   long n_surface = 0;    // global
   long n_fallback = 0;   // global, WLS fallbacks this step
-  long n_enclosed = 0;   // global: surface particles of enclosed voids made interior (cpm.enclosed_voids)
+  long n_enclosed = 0;   // global: surface particles on the rim of an enclosed void (cpm.enclosed_voids)
   long void_cells = 0;   // global: enclosed-void cells of the occupancy grid (cpm.enclosed_voids)
   long wall_crossings = 0, wall_pushes = 0;
   Real vmax = 0;
@@ -112,8 +113,9 @@ class Simulation {
   // stale after a rebuild (read the free_surface particle field across steps).
   const std::vector<char>& surface() const { return surface_; }
   const std::vector<Real>& surface_normal() const { return normal_; }
-  // Per owned particle (same order as surface()): 1 where the arc method's surface particle was
-  // made interior as the rim of an enclosed void (cpm.enclosed_voids: close); empty otherwise.
+  // Per owned particle (same order as surface()): 1 where the arc method's surface particle is on
+  // the rim of an enclosed void (cpm.enclosed_voids: report or close; with close it was solved
+  // as interior); empty when the finder is not built.
   const std::vector<char>& enclosed() const { return enclosed_; }
   const std::vector<Real>& pnd() const { return pnd_; }
   // Density deficit of this step's evaluation, per owned particle: A/A0 - 1 with the Voronoi
@@ -128,7 +130,7 @@ class Simulation {
   double seconds_stepping() const { return seconds_stepping_; }
   long total_wall_crossings() const { return crossings_total_; }
   long total_fallbacks() const { return fallback_total_; }
-  // Particle-steps on which a surface particle of an enclosed void was made interior.
+  // Particle-steps on which a surface particle was found on the rim of an enclosed void.
   long total_enclosed() const { return enclosed_total_; }
   long dt_reductions() const { return dt_reductions_; }
   // Pressure solves that did not converge (each one fails its step; time.retries may redo it).
@@ -190,7 +192,7 @@ class Simulation {
   Real n0_ = 0;
   StepStats stats_;
   long ksp_total_ = 0, n_rebuilds_ = 0, crossings_total_ = 0, fallback_total_ = 0, enclosed_total_ = 0;
-  std::unique_ptr<EnclosedVoids> voids_;  // only with cpm.enclosed_voids: close
+  std::unique_ptr<EnclosedVoids> voids_;  // only with cpm.enclosed_voids: report or close
   double seconds_stepping_ = 0;
   long dt_reductions_ = 0, first_step_ = 0, ksp_failures_ = 0;
   bool failed_ = false;
