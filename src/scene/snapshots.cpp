@@ -11,8 +11,7 @@
 
 namespace cpm {
 
-// 1: free surface; 2: the rim of an enclosed void (cpm.enclosed_voids: report, still p = 0; close,
-// solved as interior).
+// 1: free surface; 2: free surface on the rim of an enclosed void (cpm.enclosed_voids: report).
 static int surface_code(const Simulation& sim, int i) {
   if ((size_t)i < sim.enclosed().size() && sim.enclosed()[i]) return 2;
   return sim.surface()[i] ? 1 : 0;

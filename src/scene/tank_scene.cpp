@@ -122,9 +122,7 @@ StepParams read_params(Config& cfg, Real L0) {
   p.pnd_term = nc.get_string("pnd_term", "position", {"position", "pressure"}) == "position"
                    ? StepParams::PndTerm::Position : StepParams::PndTerm::Pressure;
   p.clamp_negative_pressure = nc.get_bool("clamp_negative_pressure", true);
-  const std::string voids = nc.get_string("enclosed_voids", "surface", {"surface", "report", "close"});
-  p.find_enclosed_voids = voids != "surface";
-  p.close_enclosed_voids = voids == "close";
+  p.find_enclosed_voids = nc.get_string("enclosed_voids", "surface", {"surface", "report"}) == "report";
   p.first_order_surface_gradient =
       nc.get_string("surface_gradient", "first", {"first", "second"}) == "first";
   p.wall_min_distance = nc.get_double("wall_min_distance", 0.25, 0.0, 0.5) * p.L0;

@@ -256,25 +256,15 @@ void Simulation::evaluate_at_current_positions() {
     }
   }
   if (voids_) {
-    // cpm.enclosed_voids: report / close. A hole inside the water that no path of empty space
-    // connects to the atmosphere is no free surface. `report` counts such holes and their rims
-    // (snapshots mark them); `close` solves the rims' PPE rows like interior ones instead of
-    // holding the hole open at p = 0 (experimental, docs/input.md).
+    // cpm.enclosed_voids: report. A hole inside the water that no path of empty space connects
+    // to the atmosphere (or to a wall) is no free surface, though the arc method flags its rim and
+    // p = 0 holds it open: such rims are found and counted here (snapshots mark them). Solving them
+    // as interior particles instead was tried and is not kept (docs/validation.md, session 16).
     const int n = ps_.n_local();
     std::vector<char> cand((size_t)n, 0);
     for (int i = 0; i < n; ++i) cand[i] = surface_[i] && !st_.fallback[i] && kind[i] == (int)Kind::Fluid;
     stats_.void_cells = voids_->find(comm_, n, ps_.real(ps_.pos), walls_.planes(), p_.L0, p_.re, cand, enclosed_);
-    for (int i = 0; i < n; ++i) {
-      if (!enclosed_[i]) continue;
-      ++stats_.n_enclosed;
-      if (!p_.close_enclosed_voids) continue;
-      surface_[i] = 0;
-      sf[i] = 0;
-      normal_[(size_t)i * kDim] = normal_[(size_t)i * kDim + 1] = 0;
-      --loc[0];
-      ++loc[2];
-      vol += std::fabs(pnd_[i] - n0_) / n0_;
-    }
+    for (int i = 0; i < n; ++i) stats_.n_enclosed += enclosed_[i];
   }
   long glob[3];
   MPI_Allreduce(loc, glob, 3, MPI_LONG, MPI_SUM, comm_);

@@ -9,13 +9,13 @@
 
 namespace cpm {
 
-// Which free-surface particles border only an enclosed void (cpm.enclosed_voids: close).
+// Which free-surface particles border only an enclosed void (cpm.enclosed_voids: report).
 //
 // A single-phase particle model has no air: a particle-free hole that opens inside the water (the
 // core of a strong vortex, where the particles are flung outwards) is flagged as free surface by
 // the arc method and held at p = 0, the atmosphere's pressure, although nothing connects it to the
-// atmosphere. The real core pressure is below the hydrostatic pressure around it, so a p = 0 rim
-// keeps the hole open and weakens the vortex. This finds such holes by connectivity:
+// atmosphere. The real pressure there is that of the water around (below it in a vortex core), so
+// a p = 0 rim holds the hole open. This finds such holes by connectivity:
 //
 //  - a background grid of square cells of side L0/2 over the bounding box of the particles, with
 //    a margin of four cells all round; a cell is "solid" if its centre lies within 0.8 L0 of a
@@ -25,8 +25,8 @@ namespace cpm {
 //    solid (4-connected flood fill), or from a cell behind a wall, is "open air"; the rest of the
 //    cells that are not solid are enclosed voids (a void against a wall counts as open: water
 //    parting from a wall, as at the paddle when it stops, opens a gap that reaches the air along
-//    the wall in the flume, though the contact-line particle seals it here; closing it made the
-//    rim particles' one-sided stencils blow up the 10 mm flume at the paddle);
+//    the wall in the flume, though the contact-line particle seals it here; solving its rim as
+//    interior blew up the 10 mm flume at the paddle);
 //  - a candidate (surface) particle is "enclosed" if a void cell lies within 1.6 L0 of it (0.8 L0
 //    plus a cell diagonal: the nearest void cell centre of a rim) and no
 //    open-air cell within `reach` (the influence radius) of it.

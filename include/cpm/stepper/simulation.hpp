@@ -43,10 +43,9 @@ struct StepParams {
   // the MPS kernel (the paper's), or the Voronoi cell L0^2/A (deformation-exact, unbiased).
   enum class DensityMeasure { Pnd, Voronoi } density_measure = DensityMeasure::Voronoi;
   bool clamp_negative_pressure = true;
-  // Holes inside the water that reach neither the atmosphere nor a wall (EnclosedVoids): found
-  // and counted (report), and their rims solved as interior particles (close) instead of free
-  // surface with p = 0 (the arc method's answer, and what report keeps).
-  bool find_enclosed_voids = false, close_enclosed_voids = false;
+  // Find and count the holes inside the water that reach neither the atmosphere nor a wall
+  // (EnclosedVoids; cpm.enclosed_voids: report). Their rims stay free surface with p = 0.
+  bool find_enclosed_voids = false;
   bool first_order_surface_gradient = true;
   Real wall_min_distance = 0;  // [m]
   // Time step: fixed dt, or Courant-limited min(dt_max, courant * L0 / v_max).
@@ -114,8 +113,7 @@ class Simulation {
   const std::vector<char>& surface() const { return surface_; }
   const std::vector<Real>& surface_normal() const { return normal_; }
   // Per owned particle (same order as surface()): 1 where the arc method's surface particle is on
-  // the rim of an enclosed void (cpm.enclosed_voids: report or close; with close it was solved
-  // as interior); empty when the finder is not built.
+  // the rim of an enclosed void (cpm.enclosed_voids: report); empty when the finder is not built.
   const std::vector<char>& enclosed() const { return enclosed_; }
   const std::vector<Real>& pnd() const { return pnd_; }
   // Density deficit of this step's evaluation, per owned particle: A/A0 - 1 with the Voronoi
@@ -192,7 +190,7 @@ class Simulation {
   Real n0_ = 0;
   StepStats stats_;
   long ksp_total_ = 0, n_rebuilds_ = 0, crossings_total_ = 0, fallback_total_ = 0, enclosed_total_ = 0;
-  std::unique_ptr<EnclosedVoids> voids_;  // only with cpm.enclosed_voids: report or close
+  std::unique_ptr<EnclosedVoids> voids_;  // only with cpm.enclosed_voids: report
   double seconds_stepping_ = 0;
   long dt_reductions_ = 0, first_step_ = 0, ksp_failures_ = 0;
   bool failed_ = false;
