@@ -65,6 +65,12 @@ long EnclosedVoids::find(MPI_Comm comm, int n, const Real* x, const MirrorPlanes
       stack_.push_back((int)k);
     }
   };
+  auto seed_around = [&](int ix, int iy) {  // the four edge neighbours
+    if (ix > 0) seed(ix - 1, iy);
+    if (ix < nx - 1) seed(ix + 1, iy);
+    if (iy > 0) seed(ix, iy - 1);
+    if (iy < ny - 1) seed(ix, iy + 1);
+  };
   for (int ix = 0; ix < nx; ++ix) {
     seed(ix, 0);
     seed(ix, ny - 1);
@@ -76,21 +82,12 @@ long EnclosedVoids::find(MPI_Comm comm, int n, const Real* x, const MirrorPlanes
   // A void against a wall counts as open: water parting from a wall (the paddle at the end of its
   // stroke) opens a gap that reaches the air along the wall, however the contact line seals it here.
   for (int iy = 0; iy < ny; ++iy)
-    for (int ix = 0; ix < nx; ++ix) {
-      if (state_[(size_t)iy * nx + ix] != 3) continue;
-      if (ix > 0) seed(ix - 1, iy);
-      if (ix < nx - 1) seed(ix + 1, iy);
-      if (iy > 0) seed(ix, iy - 1);
-      if (iy < ny - 1) seed(ix, iy + 1);
-    }
+    for (int ix = 0; ix < nx; ++ix)
+      if (state_[(size_t)iy * nx + ix] == 3) seed_around(ix, iy);
   while (!stack_.empty()) {
     const int k = stack_.back();
     stack_.pop_back();
-    const int ix = k % nx, iy = k / nx;
-    if (ix > 0) seed(ix - 1, iy);
-    if (ix < nx - 1) seed(ix + 1, iy);
-    if (iy > 0) seed(ix, iy - 1);
-    if (iy < ny - 1) seed(ix, iy + 1);
+    seed_around(k % nx, k / nx);
   }
   long voids = 0;
   for (size_t k = 0; k < ncell; ++k) voids += state_[k] == 1;
