@@ -229,7 +229,7 @@ void Simulation::evaluate_at_current_positions() {
   detect_free_surface(nl_, st_, p_.arc_radius, surface_, normal_, p_.arc_min_gap, &arc_walls);
   std::int64_t* sf = ps_.integer(h_surface);
   const std::int64_t* kind = ps_.integer(ps_.kind);
-  long loc[3] = {0, st_.n_fallback, 0};
+  long loc[4] = {0, st_.n_fallback, 0, 0};  // surface, fallbacks, interior, enclosed-void rims
   double vol = 0;
   for (int i = 0; i < ps_.n_local(); ++i) {
     // A particle whose second-order fit was refused gets p = 0 like a surface particle; fixed
@@ -264,15 +264,12 @@ void Simulation::evaluate_at_current_positions() {
     std::vector<char> cand((size_t)n, 0);
     for (int i = 0; i < n; ++i) cand[i] = surface_[i] && !st_.fallback[i] && kind[i] == (int)Kind::Fluid;
     stats_.void_cells = voids_->find(comm_, n, ps_.real(ps_.pos), walls_.planes(), p_.L0, p_.re, cand, enclosed_);
-    for (int i = 0; i < n; ++i) stats_.n_enclosed += enclosed_[i];
+    for (int i = 0; i < n; ++i) loc[3] += enclosed_[i];
   }
-  long glob[3];
-  MPI_Allreduce(loc, glob, 3, MPI_LONG, MPI_SUM, comm_);
-  if (voids_) {
-    long e = stats_.n_enclosed;
-    MPI_Allreduce(&e, &stats_.n_enclosed, 1, MPI_LONG, MPI_SUM, comm_);
-    enclosed_total_ += stats_.n_enclosed;
-  }
+  long glob[4];
+  MPI_Allreduce(loc, glob, 4, MPI_LONG, MPI_SUM, comm_);
+  stats_.n_enclosed = glob[3];
+  enclosed_total_ += glob[3];
   double gvol = 0;
   MPI_Allreduce(&vol, &gvol, 1, MPI_DOUBLE, MPI_SUM, comm_);
   stats_.n_surface = glob[0];
