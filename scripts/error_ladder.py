@@ -104,6 +104,7 @@ class Case:
     levels = []        # L0, coarsest first
     quick = []         # the ctest's small ladder
     ranks = [1]
+    quick_ranks = None  # the rank counts of the small ladder (None: the same as ranks)
     dt_keys = ("dt", "dt_max")  # scaled with L0 (the step follows the spacing)
     beta_scales = False  # parts.shifting.beta scaled with L0 (beta / L0 fixed, docs/input.md)
     expect = {}        # measure -> the least observed order the method should give (ctest)
@@ -134,6 +135,7 @@ class Hydrostatic(Case):
     levels = [0.04, 0.02, 0.01, 0.005]
     quick = [0.04, 0.02, 0.01]
     ranks = [1, 2]
+    quick_ranks = [2]  # 1 against 2 ranks is case_hydrostatic's check
     dt_keys = ()
     expect = {"pressure_l2_depth": 0.9}
 
@@ -150,6 +152,7 @@ class DamBreak(Case):
     levels = [a / 10, a / 20, a / 40, a / 80]
     quick = [a / 10, a / 20, a / 40]
     ranks = [1, 2]
+    quick_ranks = [2]  # 1 against 2 ranks is case_dambreak's check
     expect = {"front_vs_finest": 0.5}
 
     def measure(self, out, s, L0):
@@ -347,7 +350,7 @@ def ladder(case_names, out_root, cpm, mpiexec, quick=False, levels=None, ranks=N
                 spacings + [spacings[-1] / 2 ** k for k in range(1, levels - len(spacings) + 1)]
         dirs = {}
         for L0 in spacings:
-            for nr in (ranks or case.ranks):
+            for nr in (ranks or (case.quick_ranks if quick and case.quick_ranks else case.ranks)):
                 d, s, cached = run_one(case, L0, nr, out_root, cpm, mpiexec, force, timeout)
                 row = {"case": name, "L0": L0, "ranks": nr, "particles": s["particles"], "steps": s["steps"],
                        "wall_seconds": s["wall_seconds"], "status": s["status"]}

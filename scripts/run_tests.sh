@@ -5,8 +5,8 @@ cd "$(dirname "$0")/.."
 scripts/setup.sh
 source scripts/mpi_env.sh
 cd build
-# Slow tests (label "slow": the long flat flume, the coarse breakwater case at 1 and 2 ranks)
-# run only with CPM_SLOW=1.
+# Slow tests (label "slow": the long flat flume, the coarse breakwater case at 1 and 2 ranks, the
+# 10 mm breakwater at 1 and 2 ranks) run only with CPM_SLOW=1.
 if [ "${CPM_SLOW:-0}" = 1 ]; then
   ctest --output-on-failure --timeout 3600 "$@"
 else

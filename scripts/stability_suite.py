@@ -55,6 +55,16 @@ def end_time(pat):
     return (r"end:\s*[0-9.]+", f"end: {pat}")
 
 
+def short_flume(paddle, end):
+    """The short version's flume for the steep solitary waves: the paddle moved to x = PADDLE and
+    the end wall to x = END (m; the breakwater's seaward face at x = 0), so that the wave reaches
+    the breakwater and breaks sooner with fewer particles. The full suite keeps the input's flume."""
+    lo, hi = f"{paddle - 0.05:g}", f"{end + 0.05:g}"
+    return [(r"lo:\s*\[-2\.55,", f"lo: [{lo},"), (r"hi:\s*\[1\.55,", f"hi: [{hi},"),
+            (r"lo:\s*\[-2\.5,\s*0\.0\],\s*hi:\s*\[1\.5,", f"lo: [{paddle:g}, 0.0], hi: [{end:g},"),
+            (r"point:\s*\[-2\.5,", f"point: [{paddle:g},"), (r"point:\s*\[1\.5,", f"point: [{end:g},")]
+
+
 def family(stem, yaml, h, startup, key, values, short_end, note):
     """Cases of one input that differ in one key: STEM_VALUE with `key: VALUE`."""
     return [Case(f"{stem}_{v}", yaml, h, startup, edits=[(rf"{key}:\s*[0-9.]+", f"{key}: {v}")],
@@ -70,6 +80,14 @@ def completed(r):
     return [(r["status"] == "completed", f"ran to its end ({r['status']})"),
             (r["nan"] == 0, "no NaN in the diagnostics")]
 
+
+# The steep waves' short versions: the paddle 1.2 m and the end wall 1.0 m from the breakwater
+# (2.5 and 1.5 m in the input), to t = 1.8 s: the crest passes E1 at 0.83 s and E3 at 1.52 s and
+# begins to break behind the breakwater (H/h = 0.7 at 5 mm: 12,320 particles, 2,078 steps, 213 s
+# at 2 ranks; the full-flume short version to 2.2 s, which ended as the crest crossed the
+# breakwater, took 22,400 particles and about 9 min). E1 then lies 3.9 h from the paddle, so its
+# crest is lower (0.097 against 0.110 m at 0.7; 0.078 m at 0.6).
+SHORT_STEEP = short_flume(-1.2, 1.0) + [end_time("1.8")]
 
 CASES = [
     Case("still_water", "input/stability/still_water.yaml", 0.4, 1.0,
@@ -89,7 +107,7 @@ CASES = [
     Case("splash", "input/stability/splash.yaml", 0.4, 0.0,
          short_edits=[end_time("0.5")], note="isolated droplets falling on still water"),
     Case("steep_solitary_0.6", "input/stability/steep_solitary.yaml", 0.14, 0.0,
-         short_edits=[end_time("2.2")], note="H/h = 0.6 over the breakwater, L0 = 0.01 m"),
+         short_edits=SHORT_STEEP, note="H/h = 0.6 over the breakwater, L0 = 0.01 m"),
     # At the breaking limit (E1 crest 0.75-0.8 h) L0 = 0.01 m leaves 10 particles in the crest and the
     # scheme makes 0.19-0.24 rho g h^3 beyond the work (the check allows 0.095); at 0.005 m 0.064 /
     # 0.167 at 1 / 2 ranks (after the breaking); at 0.005 m with the mixing-length closure 0.061 /
@@ -97,7 +115,7 @@ CASES = [
     Case("steep_solitary_0.7", "input/stability/steep_solitary.yaml", 0.14, 0.0,
          edits=[(r"height:\s*0\.084", "height: 0.098"), (r"spacing:\s*0\.01\}", "spacing: 0.005}"),
                 (r"\nparts:\n", "\nparts:\n  viscosity: {nu: 1.0e-6, mixing_length: 0.004}\n")],
-         short_edits=[end_time("2.2")],
+         short_edits=SHORT_STEEP,
          note="H/h = 0.7 over the breakwater, L0 = 0.005 m"),
 ]
 BY_NAME = {c.name: c for c in CASES}

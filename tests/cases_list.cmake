@@ -4,8 +4,8 @@ cpm_case(case_inputs_smoke cases/check_inputs_smoke.py)
 cpm_case(case_hydrostatic cases/check_hydrostatic.py)
 cpm_case(case_dambreak cases/check_dambreak.py)
 cpm_case(case_flume_flat cases/check_flume_flat.py)
-# The long flat flume (40 h, ~16 min at 2 ranks) and the coarse breakwater case at 1 and 2 ranks
-# to 5 s (~45 min) are slow tests (CPM_SLOW=1 scripts/run_tests.sh); the breakwater's K_T does not
+# The long flat flume (40 h, ~16 min at 2 ranks), the coarse breakwater case at 1 and 2 ranks
+# to 5 s (~45 min) and case_rank_independence (below) are slow tests (CPM_SLOW=1 scripts/run_tests.sh); the breakwater's K_T does not
 # yet meet issue 3's figures (docs/validation.md).
 cpm_case(case_flume_flat_long cases/check_flume_flat.py --variant long)
 set_tests_properties(case_flume_flat_long PROPERTIES LABELS "case;slow")
@@ -25,7 +25,11 @@ cpm_case(case_order_dambreak cases/check_convergence.py --case dambreak)
 cpm_case(case_order_standing_wave cases/check_convergence.py --case standing_wave)
 cpm_case(case_order_solitary cases/check_convergence.py --case solitary)
 cpm_case(case_solitary_travel cases/check_solitary_travel.py)
+# The 10 mm breakwater at 1 and 2 ranks (335-450 s here): a slow test since session 17, to keep CI
+# within its limit on a slow machine; the 1-against-2-rank checks in CI are case_hydrostatic's,
+# case_dambreak's and the unit tests' at 1, 2 and 4 ranks.
 cpm_case(case_rank_independence cases/check_rank_independence.py)
+set_tests_properties(case_rank_independence PROPERTIES LABELS "case;slow")
 # Stability suite (issue 5), the short versions of scripts/stability_suite.py.
 cpm_case(case_stability cases/check_stability.py)
 cpm_case(case_eddy_viscosity cases/check_eddy_viscosity.py)

@@ -5,6 +5,10 @@ import os
 import cpmtest as t
 
 a = t.args()
+# Every run here stops in its input checks, before it writes anything: mpiexec need not wait the
+# default 1 s between SIGTERM and SIGKILL after a rank exits with code 2 (with it each run took
+# 2.6 s here, with 0 0.65 s; the tests that send signals keep the default).
+os.environ["OMPI_MCA_odls_base_sigkill_timeout"] = "0"
 files = sorted(glob.glob(os.path.join(t.ROOT, "tests", "bad_inputs", "*.yaml")))
 t.check(len(files) >= 10, f"{len(files)} bad inputs (at least 10)")
 cases = [(f, open(f).readline().split("# expect:", 1)[1].strip()) for f in files]

@@ -1,5 +1,9 @@
 # Flat-bed flume, no structure: the Goring paddle (h = 0.14 m, H = 0.07 m) at x = 0, gauges at
 # 10 h and 20 h from the paddle. Fast version of the generation/propagation check (issue 3).
+# dt_max 2e-3 s (1e-3 in flume_flat_long.yaml and the flume inputs): the Courant number 0.25 then
+# sets the step (about 1.9e-3 s at |v|max 0.65 m/s): 1,379 steps, 246 s at 2 ranks, crest 0.982 /
+# 0.953 H at 10 / 20 h, celerity -1.73 % (session 17). At 1e-3 this input took 2,750 steps (1,026 s
+# on session 16's CI machine); the long variant's 10 / 20 h figures at 1e-3: 0.987 / 0.959 H, -1.84 %.
 scene: flat flume
 domain: {lo: [-0.05, -0.05], hi: [3.55, 0.4]}
 particles: {spacing: 0.005}
@@ -10,7 +14,7 @@ walls:
   - {name: paddle, point: [0.0, 0.0], normal: [1.0, 0.0]}
   - {name: end, point: [3.5, 0.0], normal: [-1.0, 0.0]}
 physics: {density: 1000.0, gravity: [0.0, -9.81]}
-time: {end: 2.75, courant: 0.25, dt_max: 1.0e-3}
+time: {end: 2.75, courant: 0.25, dt_max: 2.0e-3}
 cpm: {max_speed: 5.0, wall_min_distance: 0.5, ppe_diagonal_shift: 1.0e-6}
 parts:
   wavemaker: {wall: paddle, depth: 0.14, height: 0.07}
