@@ -13,9 +13,13 @@ import cpmtest as t
 
 a = t.args()
 base = open(t.case("flume_flat.yaml")).read()
-# the step counts below assume steps of at most 1 ms (flume_flat.yaml's own dt_max is 2 ms)
-assert "dt_max: 2.0e-3" in base, "tests/cases/flume_flat.yaml no longer has the dt_max this test replaces"
-base = base.replace("dt_max: 2.0e-3", "dt_max: 1.0e-3")
+# the step counts below assume steps of at most 1 ms (flume_flat.yaml's own dt_max is 2 ms); the
+# flags do not depend on the resolution, so the runs use L0 = 10 mm (4,900 particles, not 19,600;
+# shifting beta scaled with L0, docs/input.md)
+for old, new in (("dt_max: 2.0e-3", "dt_max: 1.0e-3"), ("spacing: 0.005}", "spacing: 0.01}"),
+                 ("beta: 0.01,", "beta: 0.02,")):
+    assert old in base, f"tests/cases/flume_flat.yaml no longer has the {old!r} this test replaces"
+    base = base.replace(old, new)
 gauges = "      - {name: G10h, x: 1.4}\n      - {name: G20h, x: 2.8}\n"
 assert gauges in base, "tests/cases/flume_flat.yaml no longer lists G10h and G20h as this test expects"
 
