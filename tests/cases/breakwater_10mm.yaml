@@ -1,17 +1,15 @@
 # The breakwater case of input/solitary_coarse.yaml at L0 = 0.01 m, to t = 3.2 s (past the
 # reflected crest at E1), gauges only, with the mixing-length closure: case_rank_independence runs
-# it at 1 and 2 ranks. The flume ends 1.5 m behind the breakwater (4.0 m in the full case), as in
-# input/stability/steep_solitary.yaml: the transmitted crest reaches that wall at about t = 3.4 s, so
-# nothing it reflects comes back to E3 before the end, and the run needs 38 % fewer particles.
+# it at 1 and 2 ranks.
 scene: solitary wave over a submerged breakwater (10 mm, gauges only)
-domain: {lo: [-2.55, -0.05], hi: [1.55, 0.6]}
+domain: {lo: [-2.55, -0.05], hi: [4.05, 0.6]}
 particles: {spacing: 0.01}
 fluid:
-  - {lo: [-2.5, 0.0], hi: [1.5, 0.14]}
+  - {lo: [-2.5, 0.0], hi: [4.0, 0.14]}
 walls:
   - {name: bed, point: [0.0, 0.0], normal: [0.0, 1.0]}
   - {name: paddle, point: [-2.5, 0.0], normal: [1.0, 0.0]}
-  - {name: end, point: [1.5, 0.0], normal: [-1.0, 0.0]}
+  - {name: end, point: [4.0, 0.0], normal: [-1.0, 0.0]}
 physics: {density: 1000.0, gravity: [0.0, -9.81]}
 time: {end: 3.2, courant: 0.25, dt_max: 1.0e-3}
 cpm: {max_speed: 5.0, wall_min_distance: 0.5, ppe_diagonal_shift: 1.0e-6}

@@ -1,23 +1,16 @@
 """The same physics at 1 and 2 ranks through a breaking wave (issue 3): the breakwater case at
 L0 = 10 mm (tests/cases/breakwater_10mm.yaml: input/solitary_coarse.yaml coarsened, to 3.2 s, with
-parts.viscosity.mixing_length 0.004, the flume ending 1.5 m behind the breakwater).
+parts.viscosity.mixing_length 0.004).
 The jet over the breakwater and the transmitted crest amplify any difference between two runs,
 and the PPE's AMG hierarchy depends on the partition, so the runs part by about the solver's
 tolerance at every step. With the old ksp_rtol of 1e-8 K_T came out 98.7 % at 1 rank and
 107.0 % at 2 (gauges parting from t = 2.4 s); with the default 1e-12 98.287 % at both, K_R
 14.71 / 14.67 %, the gauges within 1e-5 m up to t = 2.86 s. Without the closure the breaking is
 rougher: at 1e-12 K_T 107.66 / 107.58 % but K_R 16.69 / 16.27 % (2.5 % apart), the gauges parting
-from t = 2.5 s, so the test runs with it. Session 17 ended the flume 1.5 m behind the
-breakwater (4.0 m before; 5,600 particles against 9,100, 212 + 122 s at 1 + 2 ranks alone, 241 +
-206 s in a ctest run) and made this a slow test (CPM_SLOW=1): K_T 98.253 % at both, K_R 14.834 /
-14.813 %; the gauges part by 1e-4 m from t = 2.776 s at E2 (on the crest, where the breaking
-begins; 2.916 s at E3, not by 3.2 s at E1), where with the 4.0 m flume they agreed to 1e-5 m up to
-2.86 s. Moving the paddle 1 m closer as well (E1 0.84 m from it, to 2.8 s) gave K_R 22.2 / 21.4 %,
-3.8 % apart, and the gauges 4e-3 m apart from t = 2.3 s: the agreement is a property of this
-flow, not a margin. Checks: both runs complete without wall crossings
-or particles in the breakwater, K_T and K_R within 1 %, and the three gauge series within 1e-4 m
-of each other up to t = 2.7 s (the transmitted crest passes E3 at t = 2.56 s); the time each pair
-first parts by 1e-4 m is printed."""
+from t = 2.5 s, so the test runs with it. Checks: both runs
+complete without wall crossings or particles in the breakwater, K_T and K_R within 1 %, and the
+three gauge series within 1e-4 m of each other up to t = 2.8 s (the transmitted crest passes E3
+at t = 2.56 s)."""
 import csv
 import os
 import cpmtest as t
@@ -49,15 +42,13 @@ for k in ("K_T", "K_R"):
     t.check(d < 0.01, f"{k}: 1 rank {res[1][k]:.5f}, 2 ranks {res[2][k]:.5f}: {100 * d:.3f} % apart (< 1 %)")
 names, s1 = ser[1]
 _, s2 = ser[2]
-T_AGREE = 2.7
 for c, name in enumerate(names, start=1):
-    dmax, tmax, parted = 0.0, 0.0, None
+    dmax, tmax = 0.0, 0.0
     for r1, r2 in zip(s1, s2):
+        if r1[0] > 2.8:
+            break
         d = abs(r1[c] - r2[c])
-        if parted is None and d >= 1e-4:
-            parted = r1[0]
-        if r1[0] <= T_AGREE and d > dmax:
+        if d > dmax:
             dmax, tmax = d, r1[0]
-    print(f"{name}: 1 and 2 ranks part by 1e-4 m " + (f"from t = {parted:.3f} s" if parted is not None else "nowhere"))
-    t.check(dmax < 1e-4, f"{name}: 1 and 2 ranks within {dmax:.2e} m up to t = {T_AGREE} s (largest at t = {tmax:.3f} s; < 1e-4 m)")
+    t.check(dmax < 1e-4, f"{name}: 1 and 2 ranks within {dmax:.2e} m up to t = 2.8 s (largest at t = {tmax:.3f} s; < 1e-4 m)")
 t.done()
