@@ -113,6 +113,10 @@ StepParams read_params(Config& cfg, Real L0) {
   p.source = src == "mixed" ? StepParams::Source::Mixed
                             : src == "pnd" ? StepParams::Source::Pnd : StepParams::Source::Divergence;
   p.gamma = nc.get_double("gamma", 0.05, 0.0, 1.0);
+  p.density_relaxation_time = nc.get_double("density_relaxation_time", 0.0, 0.0, 1e3);
+  if (p.density_relaxation_time > 0 && nc.has("gamma"))
+    nc.fail("density_relaxation_time", "give either gamma (a fraction per step) or density_relaxation_time "
+                                        "(a time in s), not both");
   p.density_measure = nc.get_string("density_measure", "voronoi", {"voronoi", "pnd"}) == "voronoi"
                           ? StepParams::DensityMeasure::Voronoi : StepParams::DensityMeasure::Pnd;
   // The Voronoi cell of a particle beside the surface is bounded by the surface particles, so it

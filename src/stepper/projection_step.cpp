@@ -290,7 +290,7 @@ void Simulation::solve_pressure() {
   const Real div_w = p_.source == StepParams::Source::Pnd ? 0.0 : rho / dt;
   const Real pnd_w = p_.source == StepParams::Source::Divergence
                          ? 0.0
-                         : (p_.source == StepParams::Source::Pnd ? 1.0 : p_.gamma) * rho / (dt * dt);
+                         : (p_.source == StepParams::Source::Pnd ? 1.0 : density_fraction()) * rho / (dt * dt);
   {
     ScopedPhase ph(ph_asm_);
     std::fill(coo_values_.begin(), coo_values_.end(), 0.0);

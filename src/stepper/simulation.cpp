@@ -16,7 +16,8 @@ Simulation::Simulation(MPI_Comm comm, const StepParams& p) : comm_(comm), p_(p) 
   h_pressure = ps_.add_real("pressure", 1, true);
   h_surface = ps_.add_int("free_surface", true);
   h_row = ps_.add_int("ppe_row", true);
-  if (p_.pnd_term == StepParams::PndTerm::Position && p_.source == StepParams::Source::Mixed && p_.gamma > 0)
+  if (p_.pnd_term == StepParams::PndTerm::Position && p_.source == StepParams::Source::Mixed &&
+      (p_.gamma > 0 || p_.density_relaxation_time > 0))
     h_qcorr = ps_.add_real("pnd_correction", 1, true);
   ps_.set_halo_real(ps_.vel, true);  // image v* of a ghost source uses its v^k
   if (p_.find_enclosed_voids) voids_ = std::make_unique<EnclosedVoids>();
@@ -33,6 +34,11 @@ Simulation::Simulation(MPI_Comm comm, const StepParams& p) : comm_(comm), p_(p) 
 }
 
 Simulation::~Simulation() = default;
+
+Real Simulation::density_fraction() const {
+  if (p_.density_relaxation_time > 0) return std::min<Real>(1.0, dt_ / p_.density_relaxation_time);
+  return p_.gamma;
+}
 
 void Simulation::add_part(std::unique_ptr<Part> part) { parts_.push_back(std::move(part)); }
 

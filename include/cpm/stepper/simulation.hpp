@@ -30,7 +30,10 @@ struct StepParams {
   Real surface_max_gap = 0;    // also surface where the neighbours leave an angular gap above this [rad] (0: off; input default 90 deg)
   WlsOptions wls;
   enum class Source { Pnd, Divergence, Mixed } source = Source::Mixed;
-  Real gamma = 0.05;        // weight of the density term in the mixed source
+  Real gamma = 0.05;        // weight of the density term in the mixed source (fraction per step)
+  // When > 0, the density term relaxes the deficit over this physical time instead [s]: the
+  // fraction per step is min(1, dt / density_relaxation_time), so its rate does not change with dt.
+  Real density_relaxation_time = 0;
   // Where the PND term acts: Position (default) solves it as a second right-hand side q of the
   // same matrix and moves the particles by -dt^2 grad q / rho without touching their velocity;
   // Pressure adds it to the pressure source (the classical mixed source), so it also kicks the
@@ -140,6 +143,9 @@ class Simulation {
   long steps_this_run() const { return step_ - first_step_; }
   // PPE iterations of this invocation's steps (a restarted run's total includes the checkpoint's).
   long ksp_iterations_this_run() const { return ksp_total_ - first_ksp_total_; }
+  // The fraction of the density deficit the mixed source corrects this step (gamma, or
+  // dt / density_relaxation_time).
+  Real density_fraction() const;
   // Energy budget: what each change of the particles that is not the projection step itself gave
   // the fluid (kinetic plus potential, J per unit width in 2D), summed over the steps of this
   // run: "density_term" (the position correction of cpm.pnd_term: position), one entry per
