@@ -58,6 +58,7 @@ void write_summary(Simulation& sim, const RunSettings& run, double wall_seconds,
   js.set("enclosed_surface_particle_steps", sim.total_enclosed());
   js.set("dt_reductions", sim.dt_reductions());
   js.set("ksp_failures", sim.ksp_failures());
+  js.set("ksp_fallbacks", sim.ksp_fallbacks());
   js.set("parts", sim.part_names());
   js.set("fields", sim.particles().field_names());
   js.set("halo_fields", sim.particles().halo_field_names());

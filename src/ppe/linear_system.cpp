@@ -22,9 +22,12 @@ struct LinearSystem::Impl {
   Mat A = nullptr;
   Vec b = nullptr, x = nullptr, x0 = nullptr;
   KSP ksp = nullptr;
+  KSP fallback = nullptr;  // made on the first failed solve (prefix <prefix>fallback_)
   int n_local = -1;
   void make_ksp();
+  SolveInfo info(KSP k) const;
   ~Impl() {
+    if (fallback) KSPDestroy(&fallback);
     if (A) MatDestroy(&A);
     if (b) VecDestroy(&b);
     if (x) VecDestroy(&x);
@@ -81,10 +84,44 @@ LinearSystem::LinearSystem(MPI_Comm comm, const std::string& prefix,
     PetscOptionsGetString(nullptr, nullptr, name.c_str(), buf, sizeof(buf), &has);
     options_.push_back({o.first, has ? std::string(buf) : o.second});
   }
+  // The fallback solver: the same options with BoomerAMG's strong threshold raised to 0.5
+  // (fewer, stronger connections), under <prefix>fallback_ so that the command line can change it
+  // on its own. A density-correction system of the 5 mm breakwater flume (t = 2.96 s) broke
+  // GMRES down after 150 iterations with the default threshold and converged in 11 with 0.5.
+  std::vector<std::pair<std::string, std::string>> fb = options_;
+  bool has_threshold = false;
+  for (auto& o : fb)
+    if (o.first == "pc_hypre_boomeramg_strong_threshold") {
+      o.second = "0.5";
+      has_threshold = true;
+    }
+  if (!has_threshold) fb.push_back({"pc_hypre_boomeramg_strong_threshold", "0.5"});
+  for (auto& o : fb) {
+    std::string name = "-" + prefix + "fallback_" + o.first;
+    PetscBool set = PETSC_FALSE;
+    PetscOptionsHasName(nullptr, nullptr, name.c_str(), &set);
+    if (!set) PetscOptionsSetValue(nullptr, name.c_str(), o.second.c_str());
+  }
   impl_->make_ksp();
 }
 
+SolveInfo LinearSystem::Impl::info(KSP k) const {
+  SolveInfo info;
+  KSPConvergedReason reason;
+  CPM_PETSC(KSPGetConvergedReason(k, &reason));
+  PetscInt its;
+  CPM_PETSC(KSPGetIterationNumber(k, &its));
+  PetscReal res;
+  CPM_PETSC(KSPGetResidualNorm(k, &res));
+  info.iterations = (int)its;
+  info.residual = (double)res;
+  info.reason = (int)reason;
+  info.reason_text = KSPConvergedReasons[reason];
+  return info;
+}
+
 void LinearSystem::Impl::make_ksp() {
+  if (fallback) KSPDestroy(&fallback);
   if (ksp) KSPDestroy(&ksp);
   CPM_PETSC(KSPCreate(comm, &ksp));
   CPM_PETSC(KSPSetOptionsPrefix(ksp, prefix.c_str()));
@@ -142,17 +179,26 @@ SolveInfo LinearSystem::solve(std::vector<double>& xv) {
   CPM_PETSC(VecCopy(m.x, m.x0));
   CPM_PETSC(KSPSetOperators(m.ksp, m.A, m.A));
   CPM_PETSC(KSPSolve(m.ksp, m.b, m.x));
-  SolveInfo info;
-  KSPConvergedReason reason;
-  CPM_PETSC(KSPGetConvergedReason(m.ksp, &reason));
-  PetscInt its;
-  CPM_PETSC(KSPGetIterationNumber(m.ksp, &its));
-  PetscReal res;
-  CPM_PETSC(KSPGetResidualNorm(m.ksp, &res));
-  info.iterations = (int)its;
-  info.residual = (double)res;
-  info.reason = (int)reason;
-  info.reason_text = KSPConvergedReasons[reason];
+  SolveInfo info = m.info(m.ksp);
+  if (!info.converged()) {
+    // Once more from the same initial guess with the fallback preconditioner (collective: the
+    // converged reason is the same on every rank). The system stays as it was for a dump.
+    if (!m.fallback) {
+      CPM_PETSC(KSPCreate(m.comm, &m.fallback));
+      CPM_PETSC(KSPSetOptionsPrefix(m.fallback, (m.prefix + "fallback_").c_str()));
+      CPM_PETSC(KSPSetFromOptions(m.fallback));
+    }
+    CPM_PETSC(VecCopy(m.x0, m.x));
+    CPM_PETSC(KSPSetOperators(m.fallback, m.A, m.A));
+    CPM_PETSC(KSPSolve(m.fallback, m.b, m.x));
+    const SolveInfo second = m.info(m.fallback);
+    info.failed_reason_text = info.reason_text;
+    info.fallback = true;
+    info.reason = second.reason;
+    info.reason_text = second.reason_text;
+    info.residual = second.residual;
+    info.iterations += second.iterations;
+  }
   const PetscScalar* cx;
   CPM_PETSC(VecGetArrayRead(m.x, &cx));
   for (int i = 0; i < m.n_local; ++i) xv[i] = cx[i];

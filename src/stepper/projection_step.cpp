@@ -278,6 +278,18 @@ void Simulation::evaluate_at_current_positions() {
   stats_.volume_error = glob[2] > 0 ? gvol / glob[2] : 0;
 }
 
+static std::string fallback_text(const SolveInfo& info) {
+  return info.fallback ? " with the fallback solver, after " + info.failed_reason_text + " with the default one" : "";
+}
+
+void Simulation::note_fallback(const SolveInfo& info, const char* what) {
+  if (!info.fallback || !info.converged()) return;
+  ++ksp_fallbacks_;
+  log_info("cpm: step %ld: the %s solve failed (%s); the fallback solver (ppe_fallback_, BoomerAMG strong "
+           "threshold 0.5) converged, %d iterations in all", step_ + 1, what, info.failed_reason_text.c_str(),
+           info.iterations);
+}
+
 void Simulation::solve_pressure() {
   const int n = ps_.n_local();
   const Real* x = ps_.real(ps_.pos);
@@ -355,12 +367,14 @@ void Simulation::solve_pressure() {
       if (row[i] >= 0) psol_[k++] = p[i];
     stats_.solve = ppe_->solve(psol_);
   }
+  note_fallback(stats_.solve, "pressure");
   if (!stats_.solve.converged()) {
     // The failed system itself, for `cpm_ppe_replay` (try other -ppe_ solver options on it).
     const std::string where = dump_failed_ppe();
     ++ksp_failures_;
     fail("pressure solver did not converge (KSP reason " + stats_.solve.reason_text + ", " +
-             std::to_string(stats_.solve.iterations) + " iterations; " + where + ")", {});
+             std::to_string(stats_.solve.iterations) + " iterations" + fallback_text(stats_.solve) + "; " +
+             where + ")", {});
   }
   int k = 0;
   for (int i = 0; i < n; ++i) {
@@ -381,12 +395,13 @@ void Simulation::solve_pressure() {
     for (int i = 0; i < n; ++i)
       if (row[i] >= 0) qsol_[k++] = q[i];
     const SolveInfo qi = ppe_->solve(qsol_);
+    note_fallback(qi, "density-correction");
     stats_.solve.iterations += qi.iterations;
     if (!qi.converged()) {
       const std::string where = dump_failed_ppe();
       ++ksp_failures_;
       fail("density-correction solve did not converge (KSP reason " + qi.reason_text + ", " +
-               std::to_string(qi.iterations) + " iterations; " + where + ")", {});
+               std::to_string(qi.iterations) + " iterations" + fallback_text(qi) + "; " + where + ")", {});
     }
   }
   k = 0;

@@ -55,4 +55,29 @@ for ranks in (1, 2):
           and "the last good state could not be written" in lines[0])
     t.check(ok, f"solver failure, dumps blocked, at {ranks} rank(s): exit {r.returncode}, "
                 f"{lines[0] if lines else r.stderr[-300:]!r}")
+
+# The fallback solver (ppe_fallback_: BoomerAMG strong threshold 0.5): with the default solver
+# capped at one iteration every solve fails, the fallback (its own 500) converges, the run completes
+# with every solve counted and logged, and the flow is the default run's to the solver tolerance.
+def last_row(out):
+    import csv
+    return list(csv.DictReader(open(os.path.join(out, "diagnostics.csv"))))[-1]
+
+
+ref_out = os.path.join(a.work, "fallback_ref")
+t.run(a, variant("fallback", base), 2, ref_out, ["--max-steps", "30"])
+fb_out = os.path.join(a.work, "fallback")
+r = t.run(a, variant("fallback", base), 2, fb_out,
+          ["--max-steps", "30", "-ppe_ksp_max_it", "1", "-ppe_fallback_ksp_max_it", "500"])
+s, s_ref = t.summary(fb_out), t.summary(ref_out)
+solves = 2 * s["steps"]  # the pressure and the density-correction solve of every step
+t.check(s["status"] == "completed" and s["steps"] == 30, f"fallback: {s['status']}, {s['steps']} steps")
+t.check(s["ksp_fallbacks"] == solves and s_ref["ksp_fallbacks"] == 0,
+        f"fallback: {s['ksp_fallbacks']} solves rescued of {solves} (the default run: {s_ref['ksp_fallbacks']})")
+t.check(r.stdout.count("the fallback solver (ppe_fallback_") == solves,
+        f"fallback: {r.stdout.count('the fallback solver (ppe_fallback_')} log lines")
+e, e_ref = last_row(fb_out), last_row(ref_out)
+for col in ("kinetic_energy", "potential_energy"):
+    d = abs(float(e[col]) - float(e_ref[col])) / abs(float(e_ref[col]))
+    t.check(d < 1e-6, f"fallback: {col} {float(e[col]):.9g} against {float(e_ref[col]):.9g} without ({d:.1e}, < 1e-6)")
 t.done()

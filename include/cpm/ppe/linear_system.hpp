@@ -14,11 +14,17 @@ struct SolveInfo {
   double residual = 0;
   int reason = 0;  // PETSc KSPConvergedReason; < 0 means diverged
   std::string reason_text;
+  // The default solver failed (with failed_reason_text) and the fallback solver (BoomerAMG
+  // strong threshold 0.5, options under <prefix>fallback_) was run from the same initial guess;
+  // reason, residual are the fallback's, iterations the sum of both.
+  bool fallback = false;
+  std::string failed_reason_text;
   bool converged() const { return reason > 0; }
 };
 
 // A distributed sparse system (PETSc MatMPIAIJ by COO assembly, KSP) under the options prefix
-// "ppe_". The pattern is set once per neighbour rebuild; values every step. PETSc types stay
+// "ppe_". A solve that does not converge is run once more with a fallback solver (the same
+// options with BoomerAMG's strong threshold 0.5, under "ppe_fallback_"). The pattern is set once per neighbour rebuild; values every step. PETSc types stay
 // inside the implementation.
 class LinearSystem {
  public:

@@ -136,6 +136,8 @@ class Simulation {
   long dt_reductions() const { return dt_reductions_; }
   // Pressure solves that did not converge (each one fails its step; time.retries may redo it).
   long ksp_failures() const { return ksp_failures_; }
+  // Solves that the default solver failed and the fallback solver (ppe_fallback_) converged.
+  long ksp_fallbacks() const { return ksp_fallbacks_; }
   // Collective. Energy [J per unit width in 2D] that wall w's push-back (cpm.wall_min_distance)
   // gave the water in the last step (kinetic plus potential of the pushed particles).
   double last_wall_push_energy(int w) const;
@@ -146,6 +148,8 @@ class Simulation {
   // The fraction of the density deficit the mixed source corrects this step (gamma, or
   // dt / density_relaxation_time).
   Real density_fraction() const;
+  // Counts a solve the fallback solver rescued, with a log line (what: "pressure", ...).
+  void note_fallback(const SolveInfo& info, const char* what);
   // Energy budget: what each change of the particles that is not the projection step itself gave
   // the fluid (kinetic plus potential, J per unit width in 2D), summed over the steps of this
   // run: "density_term" (the position correction of cpm.pnd_term: position), one entry per
@@ -200,7 +204,7 @@ class Simulation {
   long ksp_total_ = 0, n_rebuilds_ = 0, crossings_total_ = 0, fallback_total_ = 0, enclosed_total_ = 0;
   std::unique_ptr<EnclosedVoids> voids_;  // only with cpm.enclosed_voids: report
   double seconds_stepping_ = 0;
-  long dt_reductions_ = 0, first_step_ = 0, first_ksp_total_ = 0, ksp_failures_ = 0;
+  long dt_reductions_ = 0, first_step_ = 0, first_ksp_total_ = 0, ksp_failures_ = 0, ksp_fallbacks_ = 0;
   bool failed_ = false;
   Real dt_limit_ = 0;  // > 0: cap on the next step (a retry after a failure)
   bool last_attempt_ = true;  // no retry left for the step in progress
