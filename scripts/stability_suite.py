@@ -180,6 +180,7 @@ def measure(case, d, code, log):
         "wall_crossings": s.get("wall_crossings", int(sum(c["wall_crossings"]))),
         "wls_fallbacks": s.get("wls_fallbacks", int(sum(c["wls_fallbacks"]))),
         "ksp_failures": s.get("ksp_failures", int(c["ksp_failures"][-1]) if c["ksp_failures"] else 0),
+        "ksp_fallbacks": s.get("ksp_fallbacks", 0),  # solves the fallback solver rescued (ppe_fallback_)
         "dt_reductions": s.get("dt_reductions", int(c["dt_reductions"][-1]) if c["dt_reductions"] else 0),
         "nan": nan,
         "viscous_warning": int("explicit viscous limit" in log),
@@ -213,7 +214,7 @@ def checks_for(case, r):
 
 FIELDS = ["case", "status", "exit", "steps", "end_time", "particles", "wall_seconds", "pressure_noise", "volume_drift",
           "energy_created", "ke_after_startup", "work_in", "min_distance", "wall_crossings", "wls_fallbacks",
-          "ksp_failures", "dt_reductions", "viscous_warning", "nan", "probe_peak", "crests", "diagnosis", "checks"]
+          "ksp_failures", "ksp_fallbacks", "dt_reductions", "viscous_warning", "nan", "probe_peak", "crests", "diagnosis", "checks"]
 
 
 def suite(names, out_root, cpm, mpiexec, short=False, timeout=3600, log=print):
@@ -228,7 +229,7 @@ def suite(names, out_root, cpm, mpiexec, short=False, timeout=3600, log=print):
         rows.append(r)
         log(f"{n:20s} {r['status']:10s} {r['steps']:6d} steps  noise {r['pressure_noise']:.2e}  drift {r['volume_drift']:.2e}  "
             f"E+ {r['energy_created']:+.2e}  dmin {r['min_distance']:.3f}  crossings {r['wall_crossings']}  "
-            f"fallbacks {r['wls_fallbacks']}  ksp fail {r['ksp_failures']}  dt red. {r['dt_reductions']}  {r['checks']}")
+            f"fallbacks {r['wls_fallbacks']}  ksp fail {r['ksp_failures']} (rescued {r['ksp_fallbacks']})  dt red. {r['dt_reductions']}  {r['checks']}")
     return rows
 
 
@@ -248,7 +249,7 @@ def merge_previous(rows, out_root):
                 v = r.get(k, "")
                 try:
                     r[k] = int(v) if k in ("exit", "steps", "particles", "wall_crossings", "wls_fallbacks", "ksp_failures",
-                                           "dt_reductions", "viscous_warning", "nan") else float(v)
+                                           "ksp_fallbacks", "dt_reductions", "viscous_warning", "nan") else float(v)
                 except ValueError:
                     r[k] = v
             old[r["case"]] = r
@@ -275,12 +276,14 @@ def write(rows, out_root):
             outcome = r["status"]
             if outcome.startswith("failed"):
                 outcome = f"failed near t = {float(r['end_time']):.2f} s: " + outcome.split(":", 1)[-1].split(" in step")[0].strip()
+            fb = r.get("ksp_fallbacks", 0)
+            rescued = f" (+{fb} rescued by the fallback solver)" if isinstance(fb, int) and fb > 0 else ""
             checks = r["checks"] if r["checks"] == "pass" else \
                 ("FAIL: stopped before its end" if r["status"] != "completed" else r["checks"])
             f.write(f"| {r['case']} | {outcome} | {checks} | {r['steps']} | "
                     f"{r['pressure_noise']:.2e} | {100 * r['volume_drift']:.2f} % | {r['energy_created']:+.2e} | "
                     f"{r['ke_after_startup']:.1e} | {r['min_distance']:.3f} | {r['wall_crossings']} | {r['wls_fallbacks']} | "
-                    f"{r['ksp_failures']} | {r['dt_reductions']} | {extra} |\n")
+                    f"{r['ksp_failures']}{rescued} | {r['dt_reductions']} | {extra} |\n")
 
 
 def main():
