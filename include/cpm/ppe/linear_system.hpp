@@ -24,8 +24,8 @@ struct SolveInfo {
 
 // A distributed sparse system (PETSc MatMPIAIJ by COO assembly, KSP) under the options prefix
 // "ppe_". A solve that does not converge is run once more with a fallback solver (the same
-// options with BoomerAMG's strong threshold 0.5, under "ppe_fallback_"). The pattern is set once per neighbour rebuild; values every step. PETSc types stay
-// inside the implementation.
+// options with BoomerAMG's strong threshold 0.5, under "ppe_fallback_"). The pattern is set
+// once per neighbour rebuild; values every step. PETSc types stay inside the implementation.
 class LinearSystem {
  public:
   // Collective. Inserts defaults (code defaults overridden by `yaml_options`) into the PETSc
