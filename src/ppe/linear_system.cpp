@@ -59,6 +59,24 @@ std::vector<std::pair<std::string, std::string>> LinearSystem::default_options()
           {"ksp_initial_guess_nonzero", "true"}};
 }
 
+// Puts each option into the PETSc options database under `prefix` unless the command line
+// already set it; returns the options in force.
+static std::vector<std::pair<std::string, std::string>> insert_defaults(
+    const std::string& prefix, const std::vector<std::pair<std::string, std::string>>& opts) {
+  std::vector<std::pair<std::string, std::string>> in_force;
+  for (auto& o : opts) {
+    std::string name = "-" + prefix + o.first;
+    PetscBool set = PETSC_FALSE;
+    PetscOptionsHasName(nullptr, nullptr, name.c_str(), &set);
+    if (!set) PetscOptionsSetValue(nullptr, name.c_str(), o.second.c_str());
+    char buf[256] = {0};
+    PetscBool has = PETSC_FALSE;
+    PetscOptionsGetString(nullptr, nullptr, name.c_str(), buf, sizeof(buf), &has);
+    in_force.push_back({o.first, has ? std::string(buf) : o.second});
+  }
+  return in_force;
+}
+
 LinearSystem::LinearSystem(MPI_Comm comm, const std::string& prefix,
                            const std::vector<std::pair<std::string, std::string>>& yaml_options)
     : impl_(std::make_unique<Impl>()) {
@@ -74,16 +92,7 @@ LinearSystem::LinearSystem(MPI_Comm comm, const std::string& prefix,
       }
     if (!found) opts.push_back(kv);
   }
-  for (auto& o : opts) {
-    std::string name = "-" + prefix + o.first;
-    PetscBool set = PETSC_FALSE;
-    PetscOptionsHasName(nullptr, nullptr, name.c_str(), &set);
-    if (!set) PetscOptionsSetValue(nullptr, name.c_str(), o.second.c_str());
-    char buf[256] = {0};
-    PetscBool has = PETSC_FALSE;
-    PetscOptionsGetString(nullptr, nullptr, name.c_str(), buf, sizeof(buf), &has);
-    options_.push_back({o.first, has ? std::string(buf) : o.second});
-  }
+  options_ = insert_defaults(prefix, opts);
   // The fallback solver: the same options with BoomerAMG's strong threshold raised to 0.5
   // (fewer, stronger connections), under <prefix>fallback_ so that the command line can change it
   // on its own. A density-correction system of the 5 mm breakwater flume (t = 2.96 s) broke
@@ -96,12 +105,7 @@ LinearSystem::LinearSystem(MPI_Comm comm, const std::string& prefix,
       has_threshold = true;
     }
   if (!has_threshold) fb.push_back({"pc_hypre_boomeramg_strong_threshold", "0.5"});
-  for (auto& o : fb) {
-    std::string name = "-" + prefix + "fallback_" + o.first;
-    PetscBool set = PETSC_FALSE;
-    PetscOptionsHasName(nullptr, nullptr, name.c_str(), &set);
-    if (!set) PetscOptionsSetValue(nullptr, name.c_str(), o.second.c_str());
-  }
+  insert_defaults(prefix + "fallback_", fb);
   impl_->make_ksp();
 }
 

@@ -42,6 +42,7 @@ def at(rows, time, col="volume_error"):
 runs = {}
 for dt in ("1.0e-3", "5.0e-4", "2.5e-4"):
     runs["tau", dt] = run(f"tau_{dt}", dt, "density_relaxation_time: 0.02")
+for dt in ("1.0e-3", "2.5e-4"):  # gamma needs only the two ends of the ladder
     runs["gamma", dt] = run(f"gamma_{dt}", dt, "gamma: 0.05")
 
 # The same run: every diagnostic of every step to the digit.

@@ -1,6 +1,7 @@
 """Induced failures stop with a clear diagnosis, a non-zero exit and a dump, never a hang: a NaN
 injected by a test option (also with retries at half the step), and an impossible solver
 tolerance."""
+import csv
 import glob
 import os
 import shutil
@@ -60,7 +61,6 @@ for ranks in (1, 2):
 # capped at one iteration every solve fails, the fallback (its own 500) converges, the run completes
 # with every solve counted and logged, and the flow is the default run's to the solver tolerance.
 def last_row(out):
-    import csv
     return list(csv.DictReader(open(os.path.join(out, "diagnostics.csv"))))[-1]
 
 
