@@ -13,7 +13,7 @@ walls:
   - {name: end, point: [4.0, 0.0], normal: [-1.0, 0.0]}
 physics: {density: 1000.0, gravity: [0.0, -9.81]}
 time: {end: 5.0, courant: 0.25, dt_max: 1.0e-3, retries: 2}
-cpm: {max_speed: 5.0, wall_min_distance: 0.5, ppe_diagonal_shift: 1.0e-6}
+cpm: {max_speed: 5.0, wall_min_distance: 0.25, density_relaxation_time: 0.02, ppe_diagonal_shift: 1.0e-6}
 parts:
   wavemaker: {wall: paddle, depth: 0.14, height: 0.07, start_time: 0.0}
   structures:
