@@ -23,6 +23,8 @@ class Structures : public Part {
     bool open[2 * kDim] = {true, true, true, true};  // (kDim = 2)
   };
   Structures(Config& cfg, const PartContext&) {
+    // [L0]; negative: cpm.wall_min_distance (the walls' push-back distance).
+    min_dist_l0_ = cfg.has("min_distance") ? cfg.get_double("min_distance", 0.25, 0.0, 0.5) : -1;
     for (auto& r : cfg.child_list("blocks")) {
       Rect q;
       q.name = r.get_string("name", "structure");
@@ -78,7 +80,7 @@ class Structures : public Part {
   }
   unsigned setup(Simulation& sim) override {
     phase_ = register_phase("structure");
-    min_dist_ = sim.params().wall_min_distance;
+    min_dist_ = min_dist_l0_ < 0 ? sim.params().wall_min_distance : min_dist_l0_ * sim.params().L0;
     tie_ = sim.params().L0;
     for (auto& r : rects_) {
       const Real thin = 2 * sim.params().L0 * (1 - 1e-9);
@@ -149,7 +151,7 @@ class Structures : public Part {
 
  private:
   std::vector<Rect> rects_;
-  Real min_dist_ = 0, tie_ = 1;
+  Real min_dist_ = 0, tie_ = 1, min_dist_l0_ = -1;
   long entered_ = 0;
   bool warned_ = false;
   PhaseId phase_ = 0;
