@@ -17,6 +17,7 @@ cpm: {max_speed: 5.0, wall_min_distance: 0.25, density_relaxation_time: 0.02, pp
 parts:
   wavemaker: {wall: paddle, depth: 0.14, height: 0.07, start_time: 0.0}
   structures:
+    min_distance: 0.5   # [L0] push-back at the breakwater; walls use cpm.wall_min_distance 0.25 (docs/validation.md, session 20)
     blocks:
       - {name: breakwater, x: 0.0, width: 0.10, height: 0.10}
   viscosity: {nu: 1.0e-6}
