@@ -30,10 +30,10 @@ cpm_case(case_scaling cases/check_scaling.py)
 # The 10 mm breakwater at 1 and 2 ranks (362 s in session 11): a slow test since session 17, to keep CI
 # within its limit on a slow machine; the 1-against-2-rank checks in CI are case_hydrostatic's,
 # case_dambreak's and the unit tests' at 1, 2 and 4 ranks.
-# Known failure since session 20: with the flume inputs' wall_min_distance at 0.25 L0 (was 0.5) the
-# 1- and 2-rank runs part from t = 2.22 s over the breakwater's crest (K_T 98.3 / 103.0 %); with 0.5
-# they agree to 7e-6 m, and with parts.structures.min_distance 0.5 and the walls at 0.25 to 3.8e-5 m
-# (docs/validation.md, Wave flume, session 20). Open until the inputs take that setting.
+# Session 20: with the walls' push-back at 0.25 L0 at the breakwater too, the 1- and 2-rank runs
+# parted from t = 2.22 s over the breakwater's crest (K_T 98.3 / 103.0 %); since session 21 the
+# inputs set parts.structures.min_distance 0.5 (walls 0.25): K_T 96.392 % at both, K_R 0.25 % apart,
+# gauges within 3.8e-5 m to 2.8 s, 361 / 235 s (docs/validation.md, Wave flume, session 21).
 cpm_case(case_rank_independence cases/check_rank_independence.py)
 set_tests_properties(case_rank_independence PROPERTIES LABELS "case;slow")
 # Stability suite (issue 5), the short versions of scripts/stability_suite.py.
