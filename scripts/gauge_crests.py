@@ -3,7 +3,7 @@
 average of the gauge series over a few windows, next to what the same average does to a clean
 solitary wave as wide as the incident one (docs/validation.md, session 8):
 
-  scripts/gauge_crests.py RUN_DIR [RUN_DIR ...] [--windows 0.02 0.05 0.1] [--ensemble]
+  scripts/gauge_crests.py RUN_DIR [RUN_DIR ...] [--windows 0.02 0.05 0.1] [--ensemble] [--part]
 
 For each run: the incident crest (incident gauge of summary.json's `results.gauges`), its width
 (the time eta stays above half the crest, which for eta = H sech^2(w t) is 1.763 / w), and for
@@ -20,6 +20,11 @@ the lattice perturbed by round-off, `particles.perturbation: 1.0e-6` and other s
 runs, per window, the mean, the sample standard deviation and the range of K_T and K_R over
 them. Where a breaking flow amplifies round-off, two single runs differ by that spread, and a
 difference between two inputs smaller than it is not resolved (docs/validation.md, session 15).
+
+--part: where the runs part. Each run after the first is compared with the first, gauge by
+gauge (its series interpolated linearly onto the first run's times, over the time both records
+cover): the first time |eta - eta_first| exceeds each of 1e-4, 5e-4 and 1e-3 m (--part-thresholds),
+or `never`, and the largest difference with its time (docs/validation.md, Wave flume, session 21).
 """
 import argparse
 import json
@@ -97,6 +102,28 @@ def analyse(run, windows):
     return out
 
 
+def parting(first, other, thresholds):
+    """Per gauge common to both runs: (gauge, [first time |d| > thr or None per threshold],
+    largest |d|, its time), d = other's eta interpolated onto first's times minus first's eta."""
+    a = read_csv(os.path.join(first, "gauges.csv"))
+    b = read_csv(os.path.join(other, "gauges.csv"))
+    ta, tb = np.array(a["time"]), np.array(b["time"])
+    m = (ta >= tb[0]) & (ta <= tb[-1])
+    rows = []
+    for g in (n for n in a if n != "time" and n in b):
+        ya, yb = np.array(a[g]), np.array(b[g])
+        ok = np.isfinite(yb)
+        if ok.sum() < 2:
+            continue
+        d = np.abs(np.interp(ta[m], tb[ok], yb[ok]) - ya[m])
+        d = np.where(np.isfinite(d), d, 0.0)
+        t = ta[m]
+        first_over = [float(t[np.argmax(d > thr)]) if (d > thr).any() else None for thr in thresholds]
+        k = int(np.argmax(d))
+        rows.append((g, first_over, float(d[k]), float(t[k])))
+    return rows
+
+
 def ensemble(results):
     """Per window: (window, n, mean K_T, std K_T, min, max, mean K_R, std K_R, min, max) over runs.
     results: one list of (w, K_T, K_R, clean) per run, all with the same windows."""
@@ -119,8 +146,22 @@ def main():
                    help="moving-average windows [s] (0 = the series as written)")
     p.add_argument("--ensemble", action="store_true",
                    help="also print the mean, standard deviation and range of K_T and K_R over the runs")
+    p.add_argument("--part", action="store_true",
+                   help="also print, per gauge, when each run parts from the first one")
+    p.add_argument("--part-thresholds", type=float, nargs="+", default=[1e-4, 5e-4, 1e-3],
+                   help="differences [m] for --part")
     a = p.parse_args()
     results = [analyse(r, a.windows) for r in a.runs]
+    if a.part:
+        if len(a.runs) < 2:
+            sys.exit("gauge_crests.py: --part needs at least two runs")
+        for other in a.runs[1:]:
+            print(f"{other} against {a.runs[0]}: first time [s] the gauges differ by more than "
+                  + ", ".join(f"{thr:g}" for thr in a.part_thresholds) + " m; largest difference")
+            for g, over, dmax, tmax in parting(a.runs[0], other, a.part_thresholds):
+                cells = "  ".join(f"{thr:g}: " + ("never" if t is None else f"{t:.3f}")
+                                  for thr, t in zip(a.part_thresholds, over))
+                print(f"  {g:>6s}  {cells}  largest {dmax:.2e} m at {tmax:.3f} s")
     if a.ensemble:
         print(f"ensemble of {len(results)} runs: mean, standard deviation (sample) and range, in %")
         print(f"  {'window [s]':>10s}  {'K_T mean':>8s} {'sd':>5s} {'range':>13s}   {'K_R mean':>8s} {'sd':>5s} {'range':>13s}")
