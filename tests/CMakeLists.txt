@@ -58,6 +58,8 @@ cpm_unit(test_output_files)
 cpm_mpi_test(test_output_files 1)
 cpm_unit(test_surface_gauge)
 cpm_mpi_test(test_surface_gauge 1 2 4)
+cpm_unit(test_collision)
+cpm_mpi_test(test_collision 1)
 
 # Post-processing scripts checked on synthetic outputs whose answer is known.
 add_test(NAME script_gauge_crests

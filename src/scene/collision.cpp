@@ -3,8 +3,9 @@
 // velocity, (1 + e)/2 of it each (e: restitution), and their positions follow the changed
 // velocity for the half step it acts on (r^{k+1} = r^k + (v^k + v^{k+1}) dt / 2). It keeps
 // surface particles, which have p = 0 and so feel no pressure between them, from running into
-// each other.
-#include <cmath>
+// each other. With contact_time > 0 the impulse is spread over the contact time instead of
+// being given whole at every step (operators/particle_collision.hpp).
+#include "cpm/operators/particle_collision.hpp"
 
 #include "cpm/core/timer.hpp"
 #include "cpm/scene/parts.hpp"
@@ -17,6 +18,7 @@ class Collision : public Part {
   Collision(Config& cfg, const PartContext&) {
     alpha_ = cfg.get_double("distance", 0.5, 0.05, 1.0);
     e_ = cfg.get_double("restitution", 0.2, 0.0, 1.0);
+    tau_ = cfg.get_double("contact_time", 0.0, 0.0, 1.0);
   }
   const char* name() const override { return "collision"; }
   unsigned setup(Simulation&) override {
@@ -27,37 +29,16 @@ class Collision : public Part {
     ScopedPhase ph(phase_);
     ParticleStore& ps = sim.particles();
     sim.halo().update(ps, {ps.pos, ps.vel}, {}, sim.comm());
-    const NeighborList& nl = sim.neighbors();
-    const Real* x = ps.real(ps.pos);
+    const Real dt = sim.dt();
+    std::vector<Real> dv;
+    const long hits = collision_impulses(ps.real(ps.pos), ps.real(ps.vel), ps.integer(ps.kind), sim.neighbors(),
+                                         alpha_ * sim.params().L0, e_, collision_fraction(dt, tau_), dv);
     Real* v = ps.real(ps.vel);
-    const std::int64_t* kind = ps.integer(ps.kind);
-    const Real lim = alpha_ * sim.params().L0, dt = sim.dt();
-    std::vector<Real> dv((size_t)ps.n_local() * kDim, 0.0);
-    long hits = 0;
-    for (int i = 0; i < ps.n_local(); ++i) {
-      if (kind[i] != (int)Kind::Fluid) continue;
-      for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e) {
-        const int j = nl.index[e];
-        if (nl.mask[e] || kind[j] != (int)Kind::Fluid) continue;
-        Real r[kDim], r2 = 0, vr = 0;
-        for (int d = 0; d < kDim; ++d) {
-          r[d] = x[(size_t)j * kDim + d] - x[(size_t)i * kDim + d];
-          r2 += r[d] * r[d];
-        }
-        if (r2 >= lim * lim || r2 <= 0) continue;
-        const Real rn = std::sqrt(r2);
-        for (int d = 0; d < kDim; ++d) vr += (v[(size_t)j * kDim + d] - v[(size_t)i * kDim + d]) * r[d] / rn;
-        if (vr >= 0) continue;  // already separating
-        ++hits;
-        for (int d = 0; d < kDim; ++d) dv[(size_t)i * kDim + d] += 0.5 * (1 + e_) * vr * r[d] / rn;
-      }
+    Real* x = ps.real(ps.pos);
+    for (size_t k = 0; k < dv.size(); ++k) {
+      v[k] += dv[k];
+      x[k] += 0.5 * dt * dv[k];
     }
-    Real* xw = ps.real(ps.pos);
-    for (int i = 0; i < ps.n_local(); ++i)
-      for (int d = 0; d < kDim; ++d) {
-        v[(size_t)i * kDim + d] += dv[(size_t)i * kDim + d];
-        xw[(size_t)i * kDim + d] += 0.5 * dt * dv[(size_t)i * kDim + d];
-      }
     long g = 0;
     MPI_Allreduce(&hits, &g, 1, MPI_LONG, MPI_SUM, sim.comm());
     total_ += g;
@@ -66,10 +47,13 @@ class Collision : public Part {
   void restore_state(Simulation&, const PartState& s) override {
     if (s.count("collisions")) total_ = (long)s.at("collisions").at(0);
   }
-  void finish(Simulation&, Json& out) override { out.set("collisions", total_); }
+  void finish(Simulation&, Json& out) override {
+    out.set("collisions", total_);
+    out.set("contact_time", tau_);
+  }
 
  private:
-  Real alpha_ = 0.5, e_ = 0.2;
+  Real alpha_ = 0.5, e_ = 0.2, tau_ = 0;
   long total_ = 0;
   PhaseId phase_ = 0;
 };
