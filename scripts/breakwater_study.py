@@ -53,6 +53,8 @@ def main():
                     text = text.replace("spacing: 0.005}", f"spacing: {a.spacing}}}")
                     # the shifting coefficient follows the spacing (beta / L0 = 2 per m, docs/input.md)
                     text = text.replace("shifting: {beta: 0.01,", f"shifting: {{beta: {2.0 * a.spacing:g},")
+                    # so does the collisions' contact time (L0 / (5 m/s), docs/input.md, parts.collision)
+                    text = text.replace("contact_time: 1.0e-3}", f"contact_time: {a.spacing / 5.0:g}}}")
                 if a.end:
                     text = text.replace("time: {end: 5.0,", f"time: {{end: {a.end},")
                 open(path, "w").write(text)
