@@ -98,6 +98,11 @@ def standing_wave_period(L_wave, h):
 # ---------------------------------------------------------------------------------------------
 # Cases: an input, a ladder of spacings, and the measures of one run (and across runs).
 
+# The breakwater inputs' keys that follow L0: parts.shifting.beta (beta / L0 fixed) and
+# parts.collision.contact_time (L0 / (5 m/s)); docs/input.md.
+FLUME_L0_KEYS = ("beta", "contact_time")
+
+
 class Case:
     name = ""
     yaml = ""
@@ -106,15 +111,14 @@ class Case:
     ranks = [1]
     quick_ranks = None  # the rank counts of the small ladder (None: the same as ranks)
     dt_keys = ("dt", "dt_max")  # scaled with L0 (the step follows the spacing)
-    beta_scales = False  # parts.shifting.beta scaled with L0 (beta / L0 fixed, docs/input.md)
-    l0_keys = ()       # further keys scaled with L0 (e.g. parts.collision.contact_time)
+    l0_keys = ()       # further keys scaled with L0: FLUME_L0_KEYS for the breakwater inputs
     expect = {}        # measure -> the least observed order the method should give (ctest)
 
     def text(self, L0):
         src = open(os.path.join(ROOT, self.yaml)).read()
         base = float(re.search(r"spacing:\s*([0-9.eE+-]+)", src).group(1))
         out = re.sub(r"spacing:\s*[0-9.eE+-]+", f"spacing: {L0!r}", src, count=1)
-        for key in self.dt_keys + (("beta",) if self.beta_scales else ()) + tuple(self.l0_keys):
+        for key in self.dt_keys + tuple(self.l0_keys):
             m = re.search(rf"\b{key}:\s*([0-9.eE+-]+)", out)
             if m:
                 out = out[:m.start(1)] + repr(float(m.group(1)) * L0 / base) + out[m.end(1):]
@@ -256,8 +260,7 @@ class Breakwater(Case):
     quick = [0.01]
     ranks = [2]
     dt_keys = ()  # adaptive (Courant 0.25, dt_max 1e-3)
-    beta_scales = True
-    l0_keys = ("contact_time",)  # L0 / (5 m/s), as the inputs (docs/input.md, parts.collision)
+    l0_keys = FLUME_L0_KEYS
     KT, KR = 0.926, 0.177
 
     def measure(self, out, s, L0):

@@ -30,7 +30,7 @@ runs with --oversubscribe and is flagged: its timing measures time sharing, not 
 
 Cases: dambreak (input/dambreak.yaml, the benchmark's case), flume (input/solitary_coarse.yaml,
 the breakwater flume while the wavemaker starts), or any input with `--input FILE` (its
-`particles.spacing` is replaced; dt, dt_max and for the flume parts.shifting.beta scale with L0,
+`particles.spacing` is replaced; dt, dt_max and for the flume parts.shifting.beta and parts.collision.contact_time scale with L0,
 as in scripts/error_ladder.py). Standard library only, except the figure.
 """
 import argparse
@@ -47,7 +47,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from cpmio import mpi_env  # noqa: E402
-from error_ladder import Case  # noqa: E402
+from error_ladder import FLUME_L0_KEYS, Case  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -58,10 +58,10 @@ CASES = {
 }
 
 
-def input_text(yaml_path, L0, beta_scales):
+def input_text(yaml_path, L0, flume_keys_scale):
     c = Case()
     c.yaml = yaml_path
-    c.beta_scales = beta_scales
+    c.l0_keys = FLUME_L0_KEYS if flume_keys_scale else ()
     return c.text(L0)
 
 
