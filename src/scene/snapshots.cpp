@@ -1,5 +1,5 @@
 // Particle snapshots at chosen times inside a window (CSV: x, y, u, v, p, vorticity, free-surface
-// flag, kind), for the field plots. Vorticity = dv/dx - du/dy by the WLS gradient stencils of the
+// flag, kind, which test flagged it, refused WLS fit, neighbour count), for the field plots. Vorticity = dv/dx - du/dy by the WLS gradient stencils of the
 // step's last evaluation. Gathered to rank 0.
 #include <algorithm>
 #include <cmath>
@@ -18,6 +18,8 @@ static int surface_code(const Simulation& sim, int i) {
 }
 
 class Snapshots : public Part {
+  static constexpr int kCols = 11;  // values per row
+
  public:
   Snapshots(Config& cfg, const PartContext& ctx) : dir_(ctx.run.output_dir) {
     times_ = cfg.get_double_list("times", {});
@@ -49,7 +51,9 @@ class Snapshots : public Part {
       const Real* xi = &x[(size_t)i * kDim];
       if (xi[0] < lo_[0] || xi[0] > hi_[0] || xi[1] < lo_[1] || xi[1] > hi_[1]) continue;
       rows.insert(rows.end(), {xi[0], xi[1], v[(size_t)i * kDim], v[(size_t)i * kDim + 1], p[i], vort[i],
-                               (double)surface_code(sim, i), (double)ps.integer(ps.kind)[i]});
+                               (double)surface_code(sim, i), (double)ps.integer(ps.kind)[i],
+                               (double)sim.surface_reason()[i], (double)sim.stencils().fallback[i],
+                               (double)sim.stencils().n_valid[i]});
     }
     int rank, size;
     MPI_Comm_rank(sim.comm(), &rank);
@@ -66,10 +70,14 @@ class Snapshots : public Part {
     std::string path = dir_ + name, tmp = path + ".tmp";
     std::FILE* f = std::fopen(tmp.c_str(), "w");
     if (!f) return;
-    std::fprintf(f, "# particles at t = %.6f s (asked for %.3f s)\nx,y,u,v,p,vorticity,free_surface,kind\n", sim.time(), wanted);
-    for (size_t k = 0; k + 7 < all.size(); k += 8)
-      std::fprintf(f, "%.6e,%.6e,%.5e,%.5e,%.5e,%.5e,%d,%d\n", all[k], all[k + 1], all[k + 2], all[k + 3], all[k + 4],
-                   all[k + 5], (int)all[k + 6], (int)all[k + 7]);
+    std::fprintf(f,
+                 "# particles at t = %.6f s (asked for %.3f s)\n"
+                 "x,y,u,v,p,vorticity,free_surface,kind,surface_reason,refused_fit,neighbours\n",
+                 sim.time(), wanted);
+    for (size_t k = 0; k + kCols - 1 < all.size(); k += kCols)
+      std::fprintf(f, "%.6e,%.6e,%.5e,%.5e,%.5e,%.5e,%d,%d,%d,%d,%d\n", all[k], all[k + 1], all[k + 2], all[k + 3],
+                   all[k + 4], all[k + 5], (int)all[k + 6], (int)all[k + 7], (int)all[k + 8], (int)all[k + 9],
+                   (int)all[k + 10]);
     std::fclose(f);
     std::rename(tmp.c_str(), path.c_str());
   }

@@ -231,21 +231,24 @@ void Simulation::evaluate_at_current_positions() {
   const std::int64_t* kind = ps_.integer(ps_.kind);
   long loc[4] = {0, st_.n_fallback, 0, 0};  // surface, fallbacks, interior, enclosed-void rims
   double vol = 0;
+  surface_reason_.assign(ps_.n_local(), 0);
   for (int i = 0; i < ps_.n_local(); ++i) {
+    char& why = surface_reason_[i];
+    if (surface_[i]) why = 1;
     // A particle whose second-order fit was refused gets p = 0 like a surface particle; fixed
     // particles never do.
-    if (st_.fallback[i]) surface_[i] = 1;
+    if (st_.fallback[i] && !surface_[i]) surface_[i] = 1, why = 2;
     // Optional second criterion (MPS): a particle much sparser than the lattice is on the surface.
-    if (p_.surface_pnd_ratio > 0 && pnd_[i] < p_.surface_pnd_ratio * n0_) surface_[i] = 1;
+    if (p_.surface_pnd_ratio > 0 && !surface_[i] && pnd_[i] < p_.surface_pnd_ratio * n0_) surface_[i] = 1, why = 3;
     // Third (cpm.surface_max_gap, 90 deg by default): the neighbours within r_e leave a wide
     // angular gap (a one-sided neighbourhood that the arc method calls covered because surface
     // particles crowd it). The gap's middle is the normal; below the threshold it is reset.
     if (p_.surface_max_gap > 0 && !surface_[i] && kind[i] == (int)Kind::Fluid &&
         max_angular_gap(nl_, st_, i, p_.re, &normal_[(size_t)i * kDim]) > p_.surface_max_gap)
-      surface_[i] = 1;
+      surface_[i] = 1, why = 4;
     else if (p_.surface_max_gap > 0 && !surface_[i])
       normal_[(size_t)i * kDim] = normal_[(size_t)i * kDim + 1] = 0;
-    if (kind[i] != (int)Kind::Fluid) surface_[i] = 0;
+    if (kind[i] != (int)Kind::Fluid) surface_[i] = 0, why = 0;
     sf[i] = surface_[i];
     if (kind[i] != (int)Kind::Fluid) continue;
     if (surface_[i]) {

@@ -5,6 +5,10 @@ particle-free hole of 6 x 3 spacings inside it, 7 cm under the surface, 2 ranks,
   the two new columns is the same as with `surface` (the default), whose finder is not built and
   counts nothing. A finder that missed the hole, or a report mode that touched the pressure,
   fails here.
+- The snapshot (report mode, t = 0.02 s) says why each particle is on the surface: the rim
+  (free_surface 2) and the top row by the arc method (surface_reason 1), the water between bed and
+  hole not at all (0, with no refused fit and at least 8 neighbours); a flag with no reason, a
+  reason with no flag, or a refused fit without p = 0 fails.
 (The hole's collapse itself is a stiff case that neither mode passes: docs/stability.md.)"""
 import csv
 import os
@@ -32,6 +36,8 @@ walls:
 physics: {{density: {RHO}, gravity: [0.0, -{G}]}}
 time: {{end: {END}, dt: 1.0e-3}}
 cpm: {{enclosed_voids: {mode}}}
+parts:
+  snapshots: {{times: [0.02]}}
 output: {{log_interval: 0, diagnostics_interval: 5}}
 """
 
@@ -61,5 +67,25 @@ t.check(s["enclosed_surface_particle_steps"] >= 14, f"report: rim particle-steps
 new = {"enclosed_surface", "void_cells"}
 same = all({k: v for k, v in x.items() if k not in new} == {k: v for k, v in y.items() if k not in new}
            for x, y in zip(runs["surface"][1], r)) and len(r) == len(runs["surface"][1])
+snap = os.path.join(a.work, "report", "snapshot_t0.020.csv")
+cols = ["x", "y", "u", "v", "p", "vorticity", "free_surface", "kind", "surface_reason", "refused_fit", "neighbours"]
+with open(snap) as f:
+    f.readline()
+    rd = csv.DictReader(f)
+    t.check(rd.fieldnames == cols, f"snapshot columns {rd.fieldnames}")
+    pts = [{k: float(v) for k, v in row.items()} for row in rd]
+flag_reason = [q for q in pts if (q["free_surface"] > 0) != (q["surface_reason"] > 0)]
+t.check(not flag_reason, f"snapshot: {len(flag_reason)} particles flagged without a reason or with a reason and no flag")
+refused_open = [q for q in pts if q["refused_fit"] and (q["free_surface"] == 0 or q["p"] != 0)]
+t.check(not refused_open, f"snapshot: {len(refused_open)} refused fits that are not held at p = 0")
+rim = [q for q in pts if q["free_surface"] == 2]
+t.check(len(rim) >= 14 and all(q["surface_reason"] == 1 for q in rim),
+        f"snapshot: {len(rim)} rim particles (>= 14), reasons {sorted(set(q['surface_reason'] for q in rim))} (arc: 1)")
+top = [q for q in pts if q["y"] > 0.2 - L0 and 0.05 < q["x"] < 0.35]
+t.check(len(top) >= 25 and all(q["surface_reason"] == 1 for q in top),
+        f"snapshot: top row {len(top)} particles (>= 25), reasons {sorted(set(q['surface_reason'] for q in top))} (arc: 1)")
+deep = [q for q in pts if 0.02 < q["y"] < 0.07 and 0.05 < q["x"] < 0.35]
+bad = [q for q in deep if q["surface_reason"] or q["refused_fit"] or q["neighbours"] < 8]
+t.check(len(deep) > 100 and not bad, f"snapshot: {len(bad)} of {len(deep)} particles under the hole flagged, refused or with < 8 neighbours")
 t.check(same, f"report: diagnostics identical to surface's in all {len(r)} rows but the two new columns")
 t.done()

@@ -118,6 +118,10 @@ class Simulation {
   // Per owned particle (same order as surface()): 1 where the arc method's surface particle is on
   // the rim of an enclosed void (cpm.enclosed_voids: report); empty when the finder is not built.
   const std::vector<char>& enclosed() const { return enclosed_; }
+  // Per owned particle (same order as surface()): which test put it on the free surface, the
+  // first that did: 0 none (interior or fixed), 1 the arc method, 2 a refused second-order WLS
+  // fit, 3 the PND ratio (cpm.surface_pnd_ratio), 4 the angular gap (cpm.surface_max_gap).
+  const std::vector<char>& surface_reason() const { return surface_reason_; }
   const std::vector<Real>& pnd() const { return pnd_; }
   // Density deficit of this step's evaluation, per owned particle: A/A0 - 1 with the Voronoi
   // measure, 1 - n/n0 with the PND; empty with the divergence source.
@@ -216,7 +220,7 @@ class Simulation {
   std::vector<Real> dens_;  // density deficit (rho0 - rho*) / rho0 per owned particle (density term)
   std::vector<Real> pos_build_, pos_old_, vel_old_, pnd_, normal_, acc_, shift_;
   std::vector<Real> wall_disp_build_;
-  std::vector<char> surface_, enclosed_;
+  std::vector<char> surface_, enclosed_, surface_reason_;
   std::vector<int> coo_slot_;           // per neighbour entry: slot in COO values, -1 if none
   std::vector<int> coo_diag_;           // per owned fluid particle: diagonal slot
   std::vector<double> coo_values_, rhs_, psol_, rhs_q_, qsol_;
