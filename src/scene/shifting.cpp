@@ -33,6 +33,9 @@ class Shifting : public Part {
     // neighbours, as on the surface particles themselves. Their neighbourhood is truncated on
     // that side, so the raw shift pushes them towards the surface at every step.
     band_tangential_ = cfg.get_string("surface_band", "free", {"free", "tangential"}) == "tangential";
+    // Free-surface particles themselves: `tangential` (Lind et al. 2012: the shift's component
+    // along the surface normal removed) or `none` (not shifted at all).
+    surface_none_ = cfg.get_string("surface", "tangential", {"tangential", "none"}) == "none";
   }
   const char* name() const override { return "shifting"; }
   unsigned setup(Simulation&) override {
@@ -59,7 +62,7 @@ class Shifting : public Part {
     for (int i = 0; i < n; ++i) {
       // Splash particles (second-order fit refused) are left alone: their few, close neighbours
       // would give large shifts and a meaningless velocity gradient.
-      if (kind[i] != (int)Kind::Fluid || st.fallback[i]) continue;
+      if (kind[i] != (int)Kind::Fluid || st.fallback[i] || (surface_none_ && surf[i])) continue;
       Real sum[kDim] = {}, rbar = 0;
       int m = 0;
       for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e) {
@@ -130,11 +133,12 @@ class Shifting : public Part {
     out.set("beta", beta_);
     out.set("speed", local_speed_ ? "local" : "global");
     out.set("surface_band", band_tangential_ ? "tangential" : "free");
+    out.set("surface", surface_none_ ? "none" : "tangential");
   }
 
  private:
   Real beta_ = 0.04, max_shift_ = 0.2, min_speed_ = 0;
-  bool correct_ = true, local_speed_ = false, band_tangential_ = false;
+  bool correct_ = true, local_speed_ = false, band_tangential_ = false, surface_none_ = false;
   PhaseId phase_ = 0;
 };
 
