@@ -65,3 +65,6 @@ cpm_mpi_test(test_collision 1)
 add_test(NAME script_gauge_crests
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_gauge_crests.py)
 set_tests_properties(script_gauge_crests PROPERTIES LABELS "script")
+add_test(NAME script_surface_roughness
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_surface_roughness.py)
+set_tests_properties(script_surface_roughness PROPERTIES LABELS "script")

@@ -4,7 +4,8 @@ crest height within 6 % of H at every gauge, the height lost between 20 h and 40
 sqrt(g (h + H_measured)). With the flume inputs' shifting of session 11 ({beta: 0.01,
 surface_band: tangential}) the long variant gives 0.987 / 0.959 / 0.950 H at 10 / 20 / 40 h,
 0.96 % lost and celerity -1.84 / -1.41 %; with the old {beta: 0.02} 0.928 / 0.876 / 0.826 H
-(5.7 %) and -2.05 % failed."""
+(5.7 %) and -2.05 % failed. With `speed: local` (the flume inputs since session 25): long variant
+(1 rank) 0.988 / 0.964 / 0.942 H, 2.27 % lost, -1.92 / -1.35 %; fast 0.978 / 0.946 H, -1.76 %."""
 import math
 import os
 import sys

@@ -4,6 +4,7 @@
 # sets the step (about 1.9e-3 s at |v|max 0.65 m/s): 1,379 steps, 246 s at 2 ranks, crest 0.982 /
 # 0.953 H at 10 / 20 h, celerity -1.73 % (session 17). At 1e-3 this input took 2,750 steps (1,026 s
 # on session 16's CI machine); the long variant's 10 / 20 h figures at 1e-3: 0.987 / 0.959 H, -1.84 %.
+# With shifting speed: local (session 25): 0.978 / 0.946 H, celerity -1.76 %, 1,379 steps, 203 s.
 scene: flat flume
 domain: {lo: [-0.05, -0.05], hi: [3.55, 0.4]}
 particles: {spacing: 0.005}
@@ -19,7 +20,7 @@ cpm: {max_speed: 5.0, wall_min_distance: 0.25, density_relaxation_time: 0.02, pp
 parts:
   wavemaker: {wall: paddle, depth: 0.14, height: 0.07}
   viscosity: {nu: 1.0e-6}
-  shifting: {beta: 0.01, surface_band: tangential}   # beta / L0 = 2 per m (docs/input.md, parts.shifting)
+  shifting: {beta: 0.01, surface_band: tangential, speed: local}   # beta / L0 = 2 per m; U = the particle's own speed (docs/input.md, parts.shifting; docs/validation.md, session 25)
   collision: {distance: 0.6, restitution: 0.2}
   gauges:
     still_water_level: 0.14

@@ -15,7 +15,7 @@ cpm: {max_speed: 5.0, wall_min_distance: 0.25, density_relaxation_time: 0.02, pp
 parts:
   wavemaker: {wall: paddle, depth: 0.14, height: 0.07}
   viscosity: {nu: 1.0e-6}
-  shifting: {beta: 0.01, surface_band: tangential}   # beta / L0 = 2 per m (docs/input.md, parts.shifting)
+  shifting: {beta: 0.01, surface_band: tangential, speed: local}   # beta / L0 = 2 per m; U = the particle's own speed (docs/input.md, parts.shifting; docs/validation.md, session 25)
   collision: {distance: 0.6, restitution: 0.2}
   gauges:
     still_water_level: 0.14
