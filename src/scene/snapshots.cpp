@@ -1,6 +1,7 @@
 // Particle snapshots at chosen times inside a window (CSV: x, y, u, v, p, vorticity, free-surface
-// flag, kind, which test flagged it, refused WLS fit, neighbour count), for the field plots. Vorticity = dv/dx - du/dy by the WLS gradient stencils of the
-// step's last evaluation. Gathered to rank 0.
+// flag, kind, which test flagged it, refused WLS fit, neighbour count), for the field plots.
+// Vorticity = dv/dx - du/dy by the WLS gradient stencils of the step's last evaluation. Gathered
+// to rank 0.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
