@@ -114,7 +114,7 @@ StepParams read_params(Config& cfg, Real L0) {
                             : src == "pnd" ? StepParams::Source::Pnd : StepParams::Source::Divergence;
   p.gamma = nc.get_double("gamma", 0.05, 0.0, 1.0);
   p.density_relaxation_time = nc.get_double("density_relaxation_time", 0.0, 0.0, 1e3);
-  if (p.density_relaxation_time > 0 && nc.has("gamma"))
+  if (nc.has("density_relaxation_time") && nc.has("gamma"))
     nc.fail("density_relaxation_time", "give either gamma (a fraction per step) or density_relaxation_time "
                                         "(a time in s), not both");
   p.density_measure = nc.get_string("density_measure", "voronoi", {"voronoi", "pnd"}) == "voronoi"

@@ -1,9 +1,50 @@
 """Every input/**/*.yaml runs a few steps at 2 ranks (examples cannot rot), and every key of
-their used_config.yaml (the inputs with all defaults filled in) has a row in docs/input.md."""
+their used_config.yaml (the inputs with all defaults filled in) has a row in docs/input.md.
+docs/input.md's "Complete annotated example" (input/dambreak.yaml with every key written out)
+runs too, and its used_config.yaml is the same as input/dambreak.yaml's: the example states the
+defaults and the case truly."""
 import copy
 import glob
 import os
+import re
+import yaml
 import cpmtest as t
+
+
+def annotated_example():
+    """The yaml block under '## Complete annotated example' of docs/input.md."""
+    with open(os.path.join(t.ROOT, "docs", "input.md")) as f:
+        text = f.read()
+    part = text.split("## Complete annotated example", 1)[1]
+    return re.search(r"```yaml\n(.*?)```", part, re.S).group(1)
+
+
+def differing_keys(x, y, prefix=""):
+    """The key paths at which two loaded configs differ (a list of values compared whole)."""
+    if isinstance(x, dict) and isinstance(y, dict):
+        keys = sorted(set(x) | set(y))
+        return [k for key in keys for k in differing_keys(x.get(key), y.get(key), prefix + str(key) + ".")]
+    return [] if x == y else [prefix.rstrip(".")]
+
+
+def same_option(stated, in_force):
+    """A YAML value against PETSc's option string ('1e-12', 'true', 'ext+i')."""
+    a, b = str(stated).lower(), str(in_force).lower()
+    try:
+        return float(a) == float(b)
+    except ValueError:
+        return a == b
+
+
+def comparable(used):
+    with open(used) as f:
+        c = yaml.safe_load(f)
+    c.get("output", {}).pop("dir", None)
+    ref = c.get("parts", {}).get("surge_front", {})
+    if "reference" in ref:
+        ref["reference"] = os.path.basename(str(ref["reference"]))
+    return c
+
 
 a = t.args()
 sections = t.input_doc_sections()
@@ -21,6 +62,34 @@ for path in sorted(glob.glob(os.path.join(t.ROOT, "input", "**", "*.yaml"), recu
         miss = t.undocumented_keys(paths, sections)
         t.check(not miss, f"input/{name}.yaml: {len(paths)} keys in used_config.yaml, "
                 f"without a row in docs/input.md: {', '.join(sorted(set(miss))) or 'none'}")
+
+# The annotated example, written beside input/ (its reference path is relative to its folder).
+example = os.path.join(t.ROOT, "input", ".annotated_example.yaml")
+with open(example, "w") as f:
+    f.write(annotated_example())
+try:
+    out = os.path.join(a.work, "annotated_example")
+    r = t.run(a, example, 2, out, ["--max-steps", "5"], expect_code=None)
+finally:
+    os.remove(example)
+t.check(r.returncode == 0, f"docs/input.md's annotated example runs: exit {r.returncode}")
+ours, case_used = os.path.join(out, "used_config.yaml"), os.path.join(a.work, "dambreak", "used_config.yaml")
+if os.path.exists(ours) and os.path.exists(case_used):
+    x, y = comparable(ours), comparable(case_used)
+    # The example's ppe: block restates the solver defaults, which input/dambreak.yaml leaves to
+    # the code: compare it with the options in force (summary.json) instead.
+    in_force = t.summary(os.path.join(a.work, "dambreak")).get("ppe_options", {})
+    stated = x.pop("ppe", {})
+    off = [k for k, v in stated.items() if k not in in_force or not same_option(v, in_force[k])]
+    t.check(stated and not off, f"annotated example's ppe: block, {len(stated)} options, the defaults in "
+            f"force (differ: {', '.join(off) or 'none'})")
+    diff = differing_keys(x, y)
+    t.check(not diff, f"annotated example and input/dambreak.yaml: the same used_config.yaml "
+            f"(keys that differ: {', '.join(diff) or 'none'})")
+    # The comparison can fail: one value changed is reported by its key.
+    z = copy.deepcopy(x)
+    z["cpm"]["arc_radius"] = 0.9
+    t.check(differing_keys(z, y) == ["cpm.arc_radius"], "a changed cpm.arc_radius is reported")
 
 # The documentation check can fail: a key taken out of its section's rows is reported.
 sample = [p for paths in configs for p in paths if p.startswith("cpm.")]
