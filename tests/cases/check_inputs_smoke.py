@@ -74,6 +74,7 @@ finally:
     os.remove(example)
 t.check(r.returncode == 0, f"docs/input.md's annotated example runs: exit {r.returncode}")
 ours, case_used = os.path.join(out, "used_config.yaml"), os.path.join(a.work, "dambreak", "used_config.yaml")
+t.check(os.path.exists(ours) and os.path.exists(case_used), "both used_config.yaml files written (example, input/dambreak.yaml)")
 if os.path.exists(ours) and os.path.exists(case_used):
     x, y = comparable(ours), comparable(case_used)
     # The example's ppe: block restates the solver defaults, which input/dambreak.yaml leaves to
