@@ -68,3 +68,6 @@ set_tests_properties(script_gauge_crests PROPERTIES LABELS "script")
 add_test(NAME script_surface_roughness
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_surface_roughness.py)
 set_tests_properties(script_surface_roughness PROPERTIES LABELS "script")
+add_test(NAME script_disorder_map
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_disorder_map.py)
+set_tests_properties(script_disorder_map PROPERTIES LABELS "script")
