@@ -8,7 +8,12 @@ against breakwater height for both widths (the paper's Figure 9).
 
 --cases runs only those cases; the others are read from the run folders already in --out
 (e.g. a case run earlier, or copied there from another run of the same input).
+
+A case whose run fails (cpm's exit code is not 0, or its summary.json status is not `completed`)
+does not stop the study: the other cases still run, study.csv gives the failed one its status
+and no K_T / K_R, the figure leaves it out, and the script exits with code 1 after naming it.
 """
+import math
 import argparse
 import csv
 import json
@@ -59,21 +64,27 @@ def main():
                     text = text.replace("time: {end: 5.0,", f"time: {{end: {a.end},")
                 open(path, "w").write(text)
             print(f"case {n}: a = {width} m, b = {height} m", flush=True)
-            subprocess.run(["mpirun", "-n", str(a.ranks), a.cpm, path, "--output", run_dir], check=True, env=env,
-                           stdout=subprocess.DEVNULL)
+            rc = subprocess.run(["mpirun", "-n", str(a.ranks), a.cpm, path, "--output", run_dir], env=env,
+                                stdout=subprocess.DEVNULL).returncode
+            if rc != 0:
+                print(f"case {n}: cpm exited with code {rc} (see {run_dir}/summary.json)", flush=True)
         summ = os.path.join(run_dir, "summary.json")
         if not os.path.exists(summ):
             raise SystemExit(f"breakwater_study.py: case {n}: no {summ} (run it: leave out --plot-only / --cases)")
-        g = json.load(open(summ))["results"]["gauges"]
-        rows.append({"case": n, "width": width, "height": height, "K_T": g["K_T"], "K_R": g["K_R"],
-                     "H_incident": g["H_incident"]})
+        d = json.load(open(summ))
+        g = d.get("results", {}).get("gauges", {})
+        ok = d.get("status") == "completed" and g.get("K_T") is not None and g.get("K_R") is not None
+        nan = float("nan")
+        rows.append({"case": n, "width": width, "height": height, "K_T": g["K_T"] if ok else nan,
+                     "K_R": g["K_R"] if ok else nan, "H_incident": g.get("H_incident", nan) if ok else nan,
+                     "status": "completed" if ok else str(d.get("status", "unknown")).split(";")[0]})
     with open(os.path.join(a.out, "study.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
     fig, axes = plt.subplots(1, 2, figsize=(9, 3.5))
     for width, marker in ((0.02, "o"), (0.10, "s")):
-        sel = [r for r in rows if r["width"] == width]
+        sel = [r for r in rows if r["width"] == width and not math.isnan(r["K_T"])]
         hs = [r["height"] for r in sel]
         axes[0].plot(hs, [100 * r["K_T"] for r in sel], marker=marker, label=f"a = {width} m")
         axes[1].plot(hs, [100 * r["K_R"] for r in sel], marker=marker, label=f"a = {width} m")
@@ -87,8 +98,14 @@ def main():
     fig.tight_layout()
     fig.savefig(os.path.join(a.out, "study.png"), dpi=130)
     for r in rows:
-        print(f"case {r['case']}: a = {r['width']} m, b = {r['height']} m: K_T = {100*r['K_T']:.1f} %, K_R = {100*r['K_R']:.1f} %")
+        if r["status"] == "completed":
+            print(f"case {r['case']}: a = {r['width']} m, b = {r['height']} m: K_T = {100*r['K_T']:.1f} %, K_R = {100*r['K_R']:.1f} %")
+        else:
+            print(f"case {r['case']}: a = {r['width']} m, b = {r['height']} m: {r['status']} (no K_T, K_R)")
     print("wrote", os.path.join(a.out, "study.csv"), "and study.png")
+    failed = [r["case"] for r in rows if r["status"] != "completed"]
+    if failed:
+        raise SystemExit(f"breakwater_study.py: case(s) {', '.join(map(str, failed))} did not complete")
 
 
 if __name__ == "__main__":

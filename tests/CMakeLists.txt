@@ -71,3 +71,6 @@ set_tests_properties(script_surface_roughness PROPERTIES LABELS "script")
 add_test(NAME script_disorder_map
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_disorder_map.py)
 set_tests_properties(script_disorder_map PROPERTIES LABELS "script")
+add_test(NAME script_breakwater_study
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_breakwater_study.py)
+set_tests_properties(script_breakwater_study PROPERTIES LABELS "script")
