@@ -62,15 +62,8 @@ cpm_unit(test_collision)
 cpm_mpi_test(test_collision 1)
 
 # Post-processing scripts checked on synthetic outputs whose answer is known.
-add_test(NAME script_gauge_crests
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_gauge_crests.py)
-set_tests_properties(script_gauge_crests PROPERTIES LABELS "script")
-add_test(NAME script_surface_roughness
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_surface_roughness.py)
-set_tests_properties(script_surface_roughness PROPERTIES LABELS "script")
-add_test(NAME script_disorder_map
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_disorder_map.py)
-set_tests_properties(script_disorder_map PROPERTIES LABELS "script")
-add_test(NAME script_breakwater_study
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_breakwater_study.py)
-set_tests_properties(script_breakwater_study PROPERTIES LABELS "script")
+foreach(script gauge_crests surface_roughness disorder_map breakwater_study)
+  add_test(NAME script_${script}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_${script}.py)
+  set_tests_properties(script_${script} PROPERTIES LABELS "script")
+endforeach()

@@ -13,14 +13,10 @@ import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SCRIPT = os.path.join(HERE, "..", "..", "scripts", "breakwater_study.py")
-fails = []
+sys.path.insert(0, HERE)
+from checks import SCRIPTS, check, finish  # noqa: E402
 
-
-def check(ok, msg):
-    print(("ok    " if ok else "FAIL  ") + msg)
-    if not ok:
-        fails.append(msg)
+SCRIPT = os.path.join(SCRIPTS, "breakwater_study.py")
 
 
 def write_case(d, n, failed=False):
@@ -57,6 +53,4 @@ with tempfile.TemporaryDirectory() as d:
     r = subprocess.run([sys.executable, SCRIPT, "--plot-only", "--out", d], capture_output=True, text=True)
     check(r.returncode != 0 and "case 5" in r.stderr, "a missing case folder: stops naming case 5")
 
-if fails:
-    sys.exit(f"{len(fails)} check(s) failed")
-print("all checks passed")
+finish()

@@ -19,17 +19,11 @@ import h5py
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
+sys.path.insert(0, HERE)
+from checks import check, finish  # noqa: E402  (puts scripts/ on the path)
 import disorder_map as dm  # noqa: E402
 
 L0, RE = 0.01, 0.021
-fails = []
-
-
-def check(ok, msg):
-    print(("ok    " if ok else "FAIL  ") + msg)
-    if not ok:
-        fails.append(msg)
 
 
 def block(x0, x1, ax, ay, top):
@@ -103,6 +97,4 @@ with tempfile.TemporaryDirectory() as d:
                           os.path.join(d, "missing.h5")], capture_output=True, text=True)
     check(bad.returncode != 0 and "used_config.yaml" in bad.stderr, "no used_config.yaml: a one-line error, non-zero exit")
 
-if fails:
-    sys.exit(f"{len(fails)} check(s) failed")
-print("all checks passed")
+finish()

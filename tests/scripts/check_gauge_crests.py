@@ -13,17 +13,11 @@ import os
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, finish  # noqa: E402  (puts scripts/ on the path)
 import gauge_crests  # noqa: E402
 
 H, w, t0 = 0.065, 6.0, 2.0
-fails = []
-
-
-def check(ok, msg):
-    print(("ok    " if ok else "FAIL  ") + msg)
-    if not ok:
-        fails.append(msg)
 
 
 def s2(x):
@@ -80,5 +74,4 @@ over = part["E3"][0]
 check(all(x is not None for x in over) and all(abs(x - e) < 0.004 for x, e in zip(over, (2.6, 3.0, 3.5))),
       f"--part E3 parts at {over} (2.6, 3.0, 3.5 s)")
 check(abs(part["E3"][1] - 1.5e-3) < 1e-5 and part["E3"][2] > 3.99, f"--part E3 largest {part['E3'][1]:.2e} m at {part['E3'][2]:.3f} s (1.5e-3 at 4.0)")
-print("FAILED" if fails else "PASSED")
-sys.exit(1 if fails else 0)
+finish()

@@ -12,17 +12,11 @@ import os
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, finish  # noqa: E402  (puts scripts/ on the path)
 import surface_roughness as sr  # noqa: E402
 
 L0, a = 0.005, 0.002
-fails = []
-
-
-def check(ok, msg):
-    print(("ok    " if ok else "FAIL  ") + msg)
-    if not ok:
-        fails.append(msg)
 
 
 with tempfile.TemporaryDirectory() as d:
@@ -61,5 +55,4 @@ with tempfile.TemporaryDirectory() as d:
     check(abs(rms_w - 1e-3 / math.sqrt(2)) < 0.1e-3 / math.sqrt(2), f"window RMS {1e3 * rms_w:.3f} mm (0.707)")
     check(rms_0 < 5e-5, f"before the crest {1e3 * rms_0:.4f} mm (< 0.05)")
 
-print("PASS" if not fails else f"FAIL ({len(fails)})")
-sys.exit(1 if fails else 0)
+finish()
