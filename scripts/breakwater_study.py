@@ -13,10 +13,10 @@ A case whose run fails (cpm's exit code is not 0, or its summary.json status is 
 does not stop the study: the other cases still run, study.csv gives the failed one its status
 and no K_T / K_R, the figure leaves it out, and the script exits with code 1 after naming it.
 """
-import math
 import argparse
 import csv
 import json
+import math
 import os
 import subprocess
 
@@ -74,9 +74,9 @@ def main():
         d = json.load(open(summ))
         g = d.get("results", {}).get("gauges", {})
         ok = d.get("status") == "completed" and g.get("K_T") is not None and g.get("K_R") is not None
-        nan = float("nan")
-        rows.append({"case": n, "width": width, "height": height, "K_T": g["K_T"] if ok else nan,
-                     "K_R": g["K_R"] if ok else nan, "H_incident": g.get("H_incident", nan) if ok else nan,
+        got = g if ok else {}
+        rows.append({"case": n, "width": width, "height": height,
+                     **{k: got.get(k, math.nan) for k in ("K_T", "K_R", "H_incident")},
                      "status": "completed" if ok else str(d.get("status", "unknown")).split(";")[0]})
     with open(os.path.join(a.out, "study.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
