@@ -28,6 +28,15 @@ class Shifting : public Part {
     // `local` (the particle's own speed, as in Lind et al. 2012's Fickian form), so that water
     // the wave has not reached is not shifted at the wave's speed.
     local_speed_ = cfg.get_string("speed", "global", {"global", "local"}) == "local";
+    // With `local`: the speed scale is also at least strain_length * gamma, gamma the particle's
+    // largest deviatoric strain rate. A lattice is distorted by strain, not by speed: the water
+    // that stagnates against a structure's face (speed ~ 0, strain large) is squeezed out of
+    // order while its own speed leaves it unshifted; water at rest (no strain) is still left
+    // alone. A length, not a multiple of L0: with beta / L0 fixed the shift then undoes a
+    // given strain at the same rate at every resolution.
+    strain_length_ = cfg.get_double("strain_length", 0.0, 0.0, 10.0);
+    if (strain_length_ > 0 && !local_speed_)
+      cfg.fail("strain_length", "applies only with speed: local (the global scale is |v|max everywhere)");
     // Interior particles with a free-surface neighbour (the band within r_e of the surface):
     // `tangential` removes the shift's component along the direction to their surface
     // neighbours, as on the surface particles themselves. Their neighbourhood is truncated on
@@ -56,9 +65,8 @@ class Shifting : public Part {
     const std::int64_t* sflag = ps.integer(sim.h_surface);  // owned and ghosts (halo-updated)
     const auto& surf = sim.surface();
     const auto& nrm = sim.surface_normal();
-    if (correct_) sim.halo().update(ps, {ps.vel}, {}, sim.comm());
+    if (correct_ || strain_length_ > 0) sim.halo().update(ps, {ps.vel}, {}, sim.comm());
     std::vector<Real> shift((size_t)n * kDim, 0.0), vnew(v, v + (size_t)n * kDim);
-    Real img[kDim];
     for (int i = 0; i < n; ++i) {
       // Splash particles (second-order fit refused) are left alone: their few, close neighbours
       // would give large shifts and a meaningless velocity gradient.
@@ -74,11 +82,15 @@ class Shifting : public Part {
       }
       if (m == 0) continue;
       rbar /= m;
+      // grad v (g[c][d] = d v_c / d x_d) from the WLS gradient weights, mirrors imaged.
+      Real g[kDim][kDim] = {};
+      if (correct_ || strain_length_ > 0) velocity_gradient(sim, i, v, g);
       Real u = umax;
       if (local_speed_) {
         Real v2 = 0;
         for (int d = 0; d < kDim; ++d) v2 += v[(size_t)i * kDim + d] * v[(size_t)i * kDim + d];
         u = std::max<Real>(std::sqrt(v2), min_speed_);
+        if (strain_length_ > 0) u = std::max<Real>(u, strain_length_ * max_strain_rate(g));
       }
       Real dr[kDim];
       for (int d = 0; d < kDim; ++d) dr[d] = beta_ * rbar * rbar * u * dt * sum[d];
@@ -111,18 +123,8 @@ class Shifting : public Part {
       // Taylor correction of the velocity, interior particles only: at the surface one-sided
       // gradients across a splash would inject momentum.
       if (!correct_ || surf[i]) continue;
-      const std::vector<Real>& a = st.grad;
-      for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e) {
-        if (!st.valid[e]) continue;
-        const Real* vj = &v[(size_t)nl.index[e] * kDim];
-        if (nl.mask[e]) {
-          sim.walls().image_velocity(nl.mask[e], vj, img);
-          vj = img;
-        }
-        Real ad = 0;
-        for (int d = 0; d < kDim; ++d) ad += a[(size_t)e * kDim + d] * dr[d];
-        for (int c = 0; c < kDim; ++c) vnew[(size_t)i * kDim + c] += ad * (vj[c] - v[(size_t)i * kDim + c]);
-      }
+      for (int c = 0; c < kDim; ++c)
+        for (int d = 0; d < kDim; ++d) vnew[(size_t)i * kDim + c] += g[c][d] * dr[d];
     }
     for (size_t q = 0; q < shift.size(); ++q) {
       x[q] += shift[q];
@@ -132,12 +134,37 @@ class Shifting : public Part {
   void finish(Simulation&, Json& out) override {
     out.set("beta", beta_);
     out.set("speed", local_speed_ ? "local" : "global");
+    if (strain_length_ > 0) out.set("strain_length", strain_length_);
     out.set("surface_band", band_tangential_ ? "tangential" : "free");
     out.set("surface", surface_none_ ? "none" : "tangential");
   }
 
  private:
-  Real beta_ = 0.04, max_shift_ = 0.2, min_speed_ = 0;
+  // g[c][d] = sum over valid neighbours of a_e,d (v_j,c - v_i,c): the WLS first derivatives.
+  static void velocity_gradient(Simulation& sim, int i, const Real* v, Real (&g)[kDim][kDim]) {
+    const NeighborList& nl = sim.neighbors();
+    const Stencils& st = sim.stencils();
+    Real img[kDim];
+    for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e) {
+      if (!st.valid[e]) continue;
+      const Real* vj = &v[(size_t)nl.index[e] * kDim];
+      if (nl.mask[e]) {
+        sim.walls().image_velocity(nl.mask[e], vj, img);
+        vj = img;
+      }
+      for (int c = 0; c < kDim; ++c)
+        for (int d = 0; d < kDim; ++d) g[c][d] += st.grad[(size_t)e * kDim + d] * (vj[c] - v[(size_t)i * kDim + c]);
+    }
+  }
+  // The largest eigenvalue magnitude of the deviatoric rate of strain (2D): for pure shear
+  // u = s y it is s / 2, for the stagnation flow (a x, -a y) it is a.
+  static Real max_strain_rate(const Real (&g)[kDim][kDim]) {
+    static_assert(kDim == 2, "deviatoric strain written for 2D");
+    const Real a = 0.5 * (g[0][0] - g[1][1]), b = 0.5 * (g[0][1] + g[1][0]);
+    return std::sqrt(a * a + b * b);
+  }
+
+  Real beta_ = 0.04, max_shift_ = 0.2, min_speed_ = 0, strain_length_ = 0;
   bool correct_ = true, local_speed_ = false, band_tangential_ = false, surface_none_ = false;
   PhaseId phase_ = 0;
 };
