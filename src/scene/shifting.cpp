@@ -147,11 +147,7 @@ class Shifting : public Part {
     Real img[kDim];
     for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e) {
       if (!st.valid[e]) continue;
-      const Real* vj = &v[(size_t)nl.index[e] * kDim];
-      if (nl.mask[e]) {
-        sim.walls().image_velocity(nl.mask[e], vj, img);
-        vj = img;
-      }
+      const Real* vj = sim.walls().neighbor_velocity(nl.mask[e], &v[(size_t)nl.index[e] * kDim], img);
       for (int c = 0; c < kDim; ++c)
         for (int d = 0; d < kDim; ++d) g[c][d] += st.grad[(size_t)e * kDim + d] * (vj[c] - v[(size_t)i * kDim + c]);
     }

@@ -103,11 +103,7 @@ class Viscosity : public Part {
       Real lap[kDim] = {}, g[kDim][kDim] = {};
       for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e) {
         if (!st_.valid[e]) continue;
-        const Real* vj = &v[(size_t)nl.index[e] * kDim];
-        if (nl.mask[e]) {
-          sim.walls().image_velocity(nl.mask[e], vj, img);
-          vj = img;
-        }
+        const Real* vj = sim.walls().neighbor_velocity(nl.mask[e], &v[(size_t)nl.index[e] * kDim], img);
         const Real c = mps ? mps_coef_ * pnd_kernel(st_.r[e], re) : st_.lap[e];
         for (int k = 0; k < kDim; ++k) {
           const Real dv = vj[k] - v[(size_t)i * kDim + k];

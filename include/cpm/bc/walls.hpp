@@ -45,6 +45,13 @@ class Walls {
   // Velocity of the image of a source particle (position x, velocity u) under mask: for each
   // reflection, no-slip u' = 2 u_w - u, free-slip u' = u - 2 ((u - u_w).n) n.
   void image_velocity(ImageMask mask, const Real* u, Real* out) const;
+  // A neighbour's velocity as seen from the particle: u itself for a real neighbour (mask 0),
+  // its image (written into scratch) for a mirror one.
+  const Real* neighbor_velocity(ImageMask mask, const Real* u, Real* scratch) const {
+    if (!mask) return u;
+    image_velocity(mask, u, scratch);
+    return scratch;
+  }
   // Velocity reflected across the planes of mask as a free-slip wall would, then plus dt*g:
   // the mirror value for v* (numerics reference, Section 11: reflecting v* itself puts a false
   // divergence into the bed row). v^k is reflected about the wall velocity at t^k, the time level
