@@ -5,7 +5,9 @@
 // on the interior particles within r_e of them (along the direction to their surface
 // neighbours: their truncated neighbourhood pushes them into the surface layer at every step,
 // which flattened the crest of a travelling solitary wave), the shift capped at max_shift L0,
-// and the velocity carried along by a Taylor step v' = v + (grad v) dr.
+// and the velocity carried along by a Taylor step v' = v + (grad v) dr. U_max is the run's
+// largest speed (`global`) or the particle's own (`local`), floored there by strain_length times
+// its strain rate (stagnation points) and by min_speed.
 #include <algorithm>
 #include <cmath>
 
