@@ -19,7 +19,7 @@ static int surface_code(const Simulation& sim, int i) {
 }
 
 class Snapshots : public Part {
-  static constexpr int kCols = 11;  // values per row
+  static constexpr int kCols = 12;  // values per row
 
  public:
   Snapshots(Config& cfg, const PartContext& ctx) : dir_(ctx.run.output_dir) {
@@ -54,7 +54,7 @@ class Snapshots : public Part {
       rows.insert(rows.end(), {xi[0], xi[1], v[(size_t)i * kDim], v[(size_t)i * kDim + 1], p[i], vort[i],
                                (double)surface_code(sim, i), (double)ps.integer(ps.kind)[i],
                                (double)sim.surface_reason()[i], (double)sim.stencils().fallback[i],
-                               (double)sim.stencils().n_valid[i]});
+                               (double)sim.stencils().n_valid[i], sim.pnd()[i] / sim.n0()});
     }
     int rank, size;
     MPI_Comm_rank(sim.comm(), &rank);
@@ -73,12 +73,12 @@ class Snapshots : public Part {
     if (!f) return;
     std::fprintf(f,
                  "# particles at t = %.6f s (asked for %.3f s)\n"
-                 "x,y,u,v,p,vorticity,free_surface,kind,surface_reason,refused_fit,neighbours\n",
+                 "x,y,u,v,p,vorticity,free_surface,kind,surface_reason,refused_fit,neighbours,pnd_ratio\n",
                  sim.time(), wanted);
     for (size_t k = 0; k + kCols - 1 < all.size(); k += kCols)
-      std::fprintf(f, "%.6e,%.6e,%.5e,%.5e,%.5e,%.5e,%d,%d,%d,%d,%d\n", all[k], all[k + 1], all[k + 2], all[k + 3],
+      std::fprintf(f, "%.6e,%.6e,%.5e,%.5e,%.5e,%.5e,%d,%d,%d,%d,%d,%.5f\n", all[k], all[k + 1], all[k + 2], all[k + 3],
                    all[k + 4], all[k + 5], (int)all[k + 6], (int)all[k + 7], (int)all[k + 8], (int)all[k + 9],
-                   (int)all[k + 10]);
+                   (int)all[k + 10], all[k + 11]);
     std::fclose(f);
     std::rename(tmp.c_str(), path.c_str());
   }

@@ -68,7 +68,7 @@ new = {"enclosed_surface", "void_cells"}
 same = all({k: v for k, v in x.items() if k not in new} == {k: v for k, v in y.items() if k not in new}
            for x, y in zip(runs["surface"][1], r)) and len(r) == len(runs["surface"][1])
 snap = os.path.join(a.work, "report", "snapshot_t0.020.csv")
-cols = ["x", "y", "u", "v", "p", "vorticity", "free_surface", "kind", "surface_reason", "refused_fit", "neighbours"]
+cols = ["x", "y", "u", "v", "p", "vorticity", "free_surface", "kind", "surface_reason", "refused_fit", "neighbours", "pnd_ratio"]
 with open(snap) as f:
     f.readline()
     rd = csv.DictReader(f)
@@ -87,5 +87,10 @@ t.check(len(top) >= 25 and all(q["surface_reason"] == 1 for q in top),
 deep = [q for q in pts if 0.02 < q["y"] < 0.07 and 0.05 < q["x"] < 0.35]
 bad = [q for q in deep if q["surface_reason"] or q["refused_fit"] or q["neighbours"] < 8]
 t.check(len(deep) > 100 and not bad, f"snapshot: {len(bad)} of {len(deep)} particles under the hole flagged, refused or with < 8 neighbours")
+# pnd_ratio: about 1 in the water under the hole (a lattice a few steps old), about 0.6 on the top row.
+dn = [q["pnd_ratio"] for q in deep]
+tn = [q["pnd_ratio"] for q in top]
+t.check(dn and 0.95 < min(dn) and max(dn) < 1.05, f"snapshot: pnd_ratio under the hole {min(dn):.3f}-{max(dn):.3f} (within 5 % of 1)")
+t.check(tn and max(tn) < 0.8, f"snapshot: pnd_ratio on the top row at most {max(tn):.3f} (below 0.8)")
 t.check(same, f"report: diagnostics identical to surface's in all {len(r)} rows but the two new columns")
 t.done()
