@@ -86,7 +86,8 @@ class Shifting : public Part {
       rbar /= m;
       // grad v (g[c][d] = d v_c / d x_d) from the WLS gradient weights, mirrors imaged.
       Real g[kDim][kDim] = {};
-      if (correct_ || strain_length_ > 0) velocity_gradient(sim, i, v, g);
+      // (needed for the Taylor correction, interior particles only, and for the strain floor)
+      if (strain_length_ > 0 || (correct_ && !surf[i])) velocity_gradient(sim, i, v, g);
       Real u = umax;
       if (local_speed_) {
         Real v2 = 0;
