@@ -29,11 +29,17 @@ base = open(t.case("box_vortex.yaml")).read()
 L0, U, K, LEN = 0.005, 0.05, math.pi / 0.2, 0.05
 
 
+def with_shifting(text, shifting):
+    """The input with its `shifting: {beta: 0.02}` line replaced (None: removed)."""
+    assert "  shifting: {beta: 0.02}\n" in text, "the input no longer has the shifting line this test edits"
+    return text.replace("  shifting: {beta: 0.02}\n", f"  shifting: {shifting}\n" if shifting else "")
+
+
 def variant(name, shifting):
     text = base.replace("particles: {spacing: 0.005}", "particles: {spacing: 0.005, perturbation: 0.1}")
     text = text.replace("time: {end: 1.0, dt: 2.0e-3}", "time: {end: 2.0e-3, dt: 2.0e-3}")
     text = text.replace("viscosity: {nu: 1.0e-3}", "viscosity: {nu: 0.0}")
-    text = text.replace("  shifting: {beta: 0.02}\n", f"  shifting: {shifting}\n" if shifting else "")
+    text = with_shifting(text, shifting)
     text = text.replace("output: {", "fields: {interval: 1.0e-3, names: [position, velocity, global_id]}\noutput: {")
     assert "perturbation: 0.1" in text and "end: 2.0e-3" in text and "fields:" in text, "box_vortex.yaml changed"
     path = os.path.join(a.work, name + ".yaml")
@@ -41,13 +47,18 @@ def variant(name, shifting):
     return path
 
 
-def final(name, shifting, ranks=1):
+def last_fields(name, path, ranks, steps, names):
+    """Runs the input at path; checks it completed in `steps` steps; its last field file by id."""
     out = os.path.join(a.work, name)
-    t.run(a, variant(name, shifting), ranks, out)
+    t.run(a, path, ranks, out)
     s = t.summary(out)
-    t.check(s["status"] == "completed" and s["steps"] == 1, f"{name}: {s['status']}, {s['steps']} step(s)")
+    t.check(s["status"] == "completed" and s["steps"] == steps, f"{name}: {s['status']}, {s['steps']} step(s)")
     f = sorted(glob.glob(os.path.join(out, "fields", "fields_*.h5")))[-1]
-    return h5util.by_id(f, ["position", "velocity"])
+    return h5util.by_id(f, names)
+
+
+def final(name, shifting, ranks=1):
+    return last_fields(name, variant(name, shifting), ranks, 1, ["position", "velocity"])
 
 
 none = final("none", None)
@@ -89,11 +100,8 @@ assert "perturbation: 0.1" in dam and "end: 2.0e-3" in dam and "interval: 5.0e-4
 
 def dam_shift_run(name, shifting, ranks):
     path = os.path.join(a.work, name + ".yaml")
-    open(path, "w").write(dam.replace("  shifting: {beta: 0.02}\n", f"  shifting: {shifting}\n" if shifting else ""))
-    out = os.path.join(a.work, name)
-    t.run(a, path, ranks, out)
-    f = sorted(glob.glob(os.path.join(out, "fields", "fields_*.h5")))[-1]
-    return h5util.by_id(f, ["position"])["position"][:, :2]
+    open(path, "w").write(with_shifting(dam, shifting))
+    return last_fields(name, path, ranks, 2, ["position"])["position"][:, :2]
 
 
 shifts = {}
