@@ -3,6 +3,7 @@
 //       [PETSc options, e.g. -ppe_ksp_type bcgs -log_view]
 #include <petscsys.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -24,6 +25,38 @@ static const char* kUsage =
     "  --max-steps N    stop after N steps (overrides time.max_steps)\n"
     "  --restart FILE   continue from a checkpoint (any number of ranks)\n"
     "  --wall-limit S   checkpoint and stop (exit 5) before S seconds of wall time\n";
+
+// Collective, after a step failed for good (the simulation is back at its start): that last
+// good state as a checkpoint in the output folder, so that the user can continue from it (with a
+// shorter step, say, or other options). Returns what to tell the user. A name of its own per
+// step: nothing an earlier failure wrote is overwritten, and the checkpointer's `keep` never
+// removes it (it is outside checkpoints/).
+static std::string write_failure_checkpoint(Simulation& sim, const std::string& dir, const std::string& text) {
+  char name[64];
+  std::snprintf(name, sizeof name, "/failure_checkpoint_%09ld.h5", sim.step_count());
+  const std::string path = dir + name;
+  int ok = 0;
+  if (world_rank() == 0) {
+    std::FILE* f = std::fopen(path.c_str(), "wb");  // a full or unwritable folder: found on rank 0
+    ok = f != nullptr;
+    if (f) std::fclose(f);
+  }
+  MPI_Bcast(&ok, 1, MPI_INT, 0, PETSC_COMM_WORLD);
+  if (ok) {
+    try {
+      write_checkpoint(sim, path, text);
+    } catch (const std::exception& e) {
+      log_info("cpm: the restart checkpoint %s: %s", path.c_str(), e.what());
+      ok = 0;
+    }
+  }
+  int all = 0;
+  MPI_Allreduce(&ok, &all, 1, MPI_INT, MPI_MIN, PETSC_COMM_WORLD);
+  if (!all) return "the restart checkpoint could not be written to " + path;
+  char when[64];
+  std::snprintf(when, sizeof when, " (t = %.6g s, step %ld)", sim.time(), sim.step_count());
+  return "continue from that state with --restart " + path + when;
+}
 
 int main(int argc, char** argv) {
   // Our own arguments are taken out before PETSc reads the rest as its options.
@@ -88,8 +121,8 @@ int main(int argc, char** argv) {
   const double t0 = wall_time();
   std::unique_ptr<Simulation> sim;
   RunSettings run;
+  std::string text;
   try {
-    std::string text;
     Config cfg = load_config(file, PETSC_COMM_WORLD, &text);
     install_stop_signals();
     SceneHooks hooks;
@@ -110,8 +143,10 @@ int main(int argc, char** argv) {
     if (world_rank() == 0) std::fprintf(stderr, "cpm: error: %s\n", e.what());
     code = kExitInput;
   } catch (const RunFailure& e) {
-    if (world_rank() == 0) std::fprintf(stderr, "cpm: run failed: %s\n", e.what());
-    if (sim) write_summary(*sim, run, wall_time() - t0, std::string("failed: ") + e.what());
+    std::string what = e.what();
+    if (sim && sim->at_last_good_state()) what += "; " + write_failure_checkpoint(*sim, run.output_dir, text);
+    if (world_rank() == 0) std::fprintf(stderr, "cpm: run failed: %s\n", what.c_str());
+    if (sim) write_summary(*sim, run, wall_time() - t0, "failed: " + what);
     code = kExitRunFailure;
   } catch (const StopRequested& s) {
     // A signal during the set-up stops the run before build_scene has returned: no simulation

@@ -87,7 +87,10 @@ void H5File::write_any(const std::string& name, hid_t type, const void* data, lo
   hid_t fspace = H5Screate_simple(rank_ds, dims, nullptr);
   hid_t dset = H5Dcreate2(file_, name.c_str(), type, fspace, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   check(dset < 0 ? -1 : 0, "cannot create dataset " + name, comm_);
-  transfer_rows(dset, fspace, rank_ds, type, off, n_local, ncomp, const_cast<void*>(data), true, name, comm_);
+  // An empty dataset (a part's series before its first entry) is created, not written: HDF5
+  // fails a transfer into storage of size zero.
+  if (n_global > 0)
+    transfer_rows(dset, fspace, rank_ds, type, off, n_local, ncomp, const_cast<void*>(data), true, name, comm_);
   H5Sclose(fspace);
   H5Dclose(dset);
 }
@@ -151,7 +154,8 @@ void read_rows(hid_t file, const std::string& name, hid_t type, long first, long
   hid_t d = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
   if (d < 0) throw std::runtime_error("HDF5: no dataset " + name);
   hid_t fs = H5Dget_space(d);
-  transfer_rows(d, fs, H5Sget_simple_extent_ndims(fs), type, first, n, ncomp, out, false, name, comm);
+  if (H5Sget_simple_extent_npoints(fs) > 0)  // every rank sees the same size: skipped by all or none
+    transfer_rows(d, fs, H5Sget_simple_extent_ndims(fs), type, first, n, ncomp, out, false, name, comm);
   H5Sclose(fs);
   H5Dclose(d);
 }

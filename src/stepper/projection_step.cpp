@@ -18,17 +18,27 @@ namespace cpm {
 
 // A failed step (NaN, solver divergence, a particle too fast or out of the box) is retried up
 // to params.retries times from the state at its start with half the step each time; after that
-// the failure stands (collective: every rank fails or retries together).
+// the failure stands (collective: every rank fails or retries together), and the simulation is
+// put back to the start of the failed step, so that the caller can write that last good state as
+// a checkpoint to continue from (src/app/main.cpp). The copy costs a few ms per step against the
+// step's seconds at flume sizes.
 void Simulation::step() {
-  if (p_.retries <= 0) {
-    step_once();
-    return;
-  }
   ParticleStore backup = ps_;
   backup.resize_ghost(0);
   const std::vector<double> budget = budget_;
   const double t_start = t_;
   const long step_start = step_;
+  const Real dt_start = dt_;
+  const StepStats stats_start = stats_;
+  auto restore = [&] {
+    ps_ = backup;
+    budget_ = budget;
+    t_ = t_start;
+    step_ = step_start;
+    dt_ = dt_start;
+    stats_ = stats_start;
+    force_partition_ = true;  // the particle order of the backup needs a fresh rebuild
+  };
   for (int attempt = 0;; ++attempt) {
     try {
       last_attempt_ = attempt >= p_.retries;
@@ -36,14 +46,13 @@ void Simulation::step() {
       dt_limit_ = 0;
       return;
     } catch (const RunFailure& e) {
-      if (attempt >= p_.retries) throw;
       const Real failed_dt = dt_;
-      ps_ = backup;
-      budget_ = budget;
-      t_ = t_start;
-      step_ = step_start;
+      restore();
+      if (attempt >= std::max(0, p_.retries)) {
+        restored_after_failure_ = failed_ = true;
+        throw;
+      }
       dt_limit_ = 0.5 * failed_dt;
-      force_partition_ = true;  // the particle order of the backup needs a fresh rebuild
       ++dt_reductions_;
       log_info("cpm: step %ld failed (%s); retrying with dt = %.3e s", step_ + 1, e.what(), dt_limit_);
     }

@@ -1,11 +1,13 @@
 """Induced failures stop with a clear diagnosis, a non-zero exit and a dump, never a hang: a NaN
 injected by a test option (also with retries at half the step), and an impossible solver
-tolerance."""
+tolerance. Each leaves a restart checkpoint of the state at the start of the failed step, and a
+run continued from it (without the injected NaN) is the straight run's."""
 import csv
 import glob
 import os
 import shutil
 import cpmtest as t
+import h5util
 
 a = t.args()
 base = open(t.case("restart_dambreak.yaml")).read()
@@ -39,6 +41,26 @@ for name, text, extra, expect in cases:
             t.check(r.stdout.count("retrying with dt") == 2, f"nan_retry: {r.stdout.count('retrying with dt')} retries logged")
         s = t.summary(out)
         t.check(s["status"].startswith("failed"), f"{name}: summary status {s['status'][:60]!r}")
+        # The failed step's start as a checkpoint: step 6 for the NaN in step 7, step 0 for the
+        # solver (its first solve fails).
+        ck = glob.glob(os.path.join(out, "failure_checkpoint_*.h5"))
+        want = os.path.join(out, "failure_checkpoint_%09d.h5" % (6 if name.startswith("nan") else 0))
+        t.check(ck == [want] and lines and f"--restart {want} (t = " in lines[0] and want in s["status"],
+                f"{name} at {ranks} rank(s): restart checkpoint {[os.path.basename(c) for c in ck]}, named in the message and the summary")
+        if name == "nan":
+            # Continued without the NaN: the straight run's flow at step 20, the order of the
+            # particles aside (the restart partitions afresh), so to round-off.
+            straight = os.path.join(a.work, f"straight_np{ranks}")
+            cont = os.path.join(a.work, f"continued_np{ranks}")
+            t.run(a, variant("base", base), ranks, straight, ["--max-steps", "20"])
+            t.run(a, variant("base", base), ranks, cont, ["--max-steps", "20", "--restart", want])
+            last = lambda o: sorted(glob.glob(os.path.join(o, "fields", "fields_*.h5")))[-1]
+            A = h5util.by_id(last(straight), ["position", "velocity"])
+            B = h5util.by_id(last(cont), ["position", "velocity"])
+            dx, dv = h5util.rel_diff(A["position"], B["position"]), h5util.rel_diff(A["velocity"], B["velocity"])
+            t.check(abs(A["time"] - B["time"]) < 1e-12 and dx < 1e-12 and dv < 1e-9,
+                    f"continued from the failure checkpoint at {ranks} rank(s): t = {B['time']:.6f} s "
+                    f"(straight {A['time']:.6f}), positions {dx:.1e} (< 1e-12), velocities {dv:.1e} (< 1e-9)")
 
 # The same solver failure where the dumps cannot be written (a folder in the way of
 # failed_ppe.petsc and of rank 0's failure_state file): still exit 3 with the KSP diagnosis, which
@@ -49,11 +71,13 @@ for ranks in (1, 2):
     shutil.rmtree(out, ignore_errors=True)
     os.makedirs(os.path.join(out, "failed_ppe.petsc"))
     os.makedirs(os.path.join(out, "failure_state.rank0.csv"))
+    os.makedirs(os.path.join(out, "failure_checkpoint_000000000.h5"))
     r = t.run(a, variant("solver", base), ranks, out, cases[2][2], expect_code=None)
     lines = [l for l in r.stderr.splitlines() if l.startswith("cpm: run failed")]
     ok = (r.returncode == 3 and len(lines) == 1 and cases[2][3] in lines[0]
           and "the system could not be written to" in lines[0]
-          and "the last good state could not be written" in lines[0])
+          and "the last good state could not be written" in lines[0]
+          and "the restart checkpoint could not be written to" in lines[0])
     t.check(ok, f"solver failure, dumps blocked, at {ranks} rank(s): exit {r.returncode}, "
                 f"{lines[0] if lines else r.stderr[-300:]!r}")
 

@@ -146,6 +146,9 @@ class Simulation {
   // gave the water in the last step (kinetic plus potential of the pushed particles).
   double last_wall_push_energy(int w) const;
   bool failed() const { return failed_; }
+  // True after a step failed for good: the simulation is back at the start of that step (its
+  // last good state), which a checkpoint written now holds.
+  bool at_last_good_state() const { return restored_after_failure_; }
   long steps_this_run() const { return step_ - first_step_; }
   // PPE iterations of this invocation's steps (a restarted run's total includes the checkpoint's).
   long ksp_iterations_this_run() const { return ksp_total_ - first_ksp_total_; }
@@ -209,7 +212,7 @@ class Simulation {
   std::unique_ptr<EnclosedVoids> voids_;  // only with cpm.enclosed_voids: report
   double seconds_stepping_ = 0;
   long dt_reductions_ = 0, first_step_ = 0, first_ksp_total_ = 0, ksp_failures_ = 0, ksp_fallbacks_ = 0;
-  bool failed_ = false;
+  bool failed_ = false, restored_after_failure_ = false;
   Real dt_limit_ = 0;  // > 0: cap on the next step (a retry after a failure)
   bool last_attempt_ = true;  // no retry left for the step in progress
   void step_once();
