@@ -21,7 +21,7 @@ parts:
     blocks:
       - {name: breakwater, x: 0.0, width: 0.10, height: 0.10}
   viscosity: {nu: 1.0e-6}
-  shifting: {beta: 0.01, surface_band: tangential, speed: local, strain_length: 0.07}   # beta / L0 = 2 per m; U = the particle's own speed, at least 0.07 m times its strain rate (docs/input.md, parts.shifting; docs/validation.md, sessions 25 and 28)
+  shifting: {beta: 0.01, surface_band: tangential, speed: local, strain_length: 0.15}   # beta / L0 = 2 per m; U = the particle's own speed, at least 0.15 m times its strain rate (0.07 m fails case 3 at 5 mm; docs/input.md, parts.shifting; docs/validation.md, sessions 25, 28 and 29)
   collision: {distance: 0.6, restitution: 0.2, contact_time: 1.0e-3}   # [s] L0 / (5 m/s): the impulse per second does not grow as the step shrinks (docs/validation.md, session 24)
   gauges:
     still_water_level: 0.14
