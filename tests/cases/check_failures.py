@@ -54,9 +54,8 @@ for name, text, extra, expect in cases:
             cont = os.path.join(a.work, f"continued_np{ranks}")
             t.run(a, variant("base", base), ranks, straight, ["--max-steps", "20"])
             t.run(a, variant("base", base), ranks, cont, ["--max-steps", "20", "--restart", want])
-            last = lambda o: sorted(glob.glob(os.path.join(o, "fields", "fields_*.h5")))[-1]
-            A = h5util.by_id(last(straight), ["position", "velocity"])
-            B = h5util.by_id(last(cont), ["position", "velocity"])
+            A = h5util.last_fields(straight, ["position", "velocity"])
+            B = h5util.last_fields(cont, ["position", "velocity"])
             dx, dv = h5util.rel_diff(A["position"], B["position"]), h5util.rel_diff(A["velocity"], B["velocity"])
             t.check(abs(A["time"] - B["time"]) < 1e-12 and dx < 1e-12 and dv < 1e-9,
                     f"continued from the failure checkpoint at {ranks} rank(s): t = {B['time']:.6f} s "

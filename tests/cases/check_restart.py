@@ -17,10 +17,6 @@ def ckpts(out):
     return sorted(glob.glob(os.path.join(out, "checkpoints", "checkpoint_*.h5")))
 
 
-def final_fields(out):
-    return sorted(glob.glob(os.path.join(out, "fields", "fields_*.h5")))[-1]
-
-
 def rows(path):
     with open(path) as f:
         return [r for r in csv.reader(l for l in f if not l.startswith("#"))][1:]
@@ -39,8 +35,8 @@ for ranks in (1, 2):
     for name in ("diagnostics.csv", "energy_budget.csv"):
         open(os.path.join(resumed, name), "w").write(open(os.path.join(straight, name)).read())
     t.run(a, yaml, ranks, resumed, ["--restart", first])
-    A = h5util.by_id(final_fields(straight), ["position", "velocity"])
-    B = h5util.by_id(final_fields(resumed), ["position", "velocity"])
+    A = h5util.last_fields(straight, ["position", "velocity"])
+    B = h5util.last_fields(resumed, ["position", "velocity"])
     t.check(abs(A["time"] - B["time"]) < 1e-12, f"{ranks} rank(s): both end at t = {A['time']:.6f} / {B['time']:.6f}")
     dx, dv = h5util.rel_diff(A["position"], B["position"]), h5util.rel_diff(A["velocity"], B["velocity"])
     t.check(dx < 1e-12 and dv < 1e-12, f"{ranks} rank(s): straight vs restart: positions {dx:.2e}, velocities {dv:.2e} (< 1e-12)")
@@ -59,8 +55,8 @@ for ranks in (1, 2):
 straight = os.path.join(a.work, "straight_np1")
 cross = os.path.join(a.work, "cross_1to2")
 t.run(a, yaml, 2, cross, ["--restart", ckpts(straight)[0]])
-A = h5util.by_id(final_fields(straight), ["position", "velocity"])
-B = h5util.by_id(final_fields(cross), ["position", "velocity"])
+A = h5util.last_fields(straight, ["position", "velocity"])
+B = h5util.last_fields(cross, ["position", "velocity"])
 dx, dv = h5util.rel_diff(A["position"], B["position"]), h5util.rel_diff(A["velocity"], B["velocity"])
 t.check(dx < 1e-5 and dv < 1e-3, f"1-rank checkpoint on 2 ranks: positions {dx:.2e}, velocities {dv:.2e} (solver tolerance)")
 t.done()

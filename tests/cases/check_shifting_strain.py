@@ -17,7 +17,6 @@ shifting are its shifts exactly, and the shift is linear in U:
    dam break from rest);
 4. strain_length with `speed: global` is an input error (exit 2) naming the key.
 """
-import glob
 import math
 import os
 import numpy as np
@@ -53,8 +52,7 @@ def last_fields(name, path, ranks, steps, names):
     t.run(a, path, ranks, out)
     s = t.summary(out)
     t.check(s["status"] == "completed" and s["steps"] == steps, f"{name}: {s['status']}, {s['steps']} step(s)")
-    f = sorted(glob.glob(os.path.join(out, "fields", "fields_*.h5")))[-1]
-    return h5util.by_id(f, names)
+    return h5util.last_fields(out, names)
 
 
 def final(name, shifting, ranks=1):

@@ -1,4 +1,7 @@
 """Reading cpm's HDF5 files in tests (h5py): fields and checkpoints, keyed by global id."""
+import glob
+import os
+
 import h5py
 import numpy as np
 
@@ -13,6 +16,11 @@ def by_id(path, names, prefix=""):
             out[n] = f[prefix + n][...][order]
         out["time"] = float(np.atleast_1d(f.attrs["time"])[0])
     return out
+
+
+def last_fields(out, names):
+    """by_id of the last field file (fields/fields_NNNNN.h5) of the run folder out."""
+    return by_id(sorted(glob.glob(os.path.join(out, "fields", "fields_*.h5")))[-1], names)
 
 
 def rel_diff(a, b):
