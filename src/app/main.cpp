@@ -35,13 +35,7 @@ static std::string write_failure_checkpoint(Simulation& sim, const std::string& 
   char name[64];
   std::snprintf(name, sizeof name, "/failure_checkpoint_%09ld.h5", sim.step_count());
   const std::string path = dir + name;
-  int ok = 0;
-  if (world_rank() == 0) {
-    std::FILE* f = std::fopen(path.c_str(), "wb");  // a full or unwritable folder: found on rank 0
-    ok = f != nullptr;
-    if (f) std::fclose(f);
-  }
-  MPI_Bcast(&ok, 1, MPI_INT, 0, PETSC_COMM_WORLD);
+  int ok = rank0_can_create(path, PETSC_COMM_WORLD);
   if (ok) {
     try {
       write_checkpoint(sim, path, text);

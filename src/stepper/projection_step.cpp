@@ -542,17 +542,8 @@ Real Simulation::lap_diag(int i) const {
 
 std::string Simulation::dump_failed_ppe() {
   const std::string path = out_dir_ + "/failed_ppe.petsc";
-  // Rank 0 writes the binary file: find out on all ranks whether it can, so that a full or
-  // unwritable folder costs the dump, not the diagnosis (PETSc's open would fail on rank 0 only).
-  int rank = 0, ok = 0;
-  MPI_Comm_rank(comm_, &rank);
-  if (rank == 0) {
-    std::FILE* f = std::fopen(path.c_str(), "wb");
-    ok = f != nullptr;
-    if (f) std::fclose(f);
-  }
-  MPI_Bcast(&ok, 1, MPI_INT, 0, comm_);
-  if (!ok) return "the system could not be written to " + path;
+  // Rank 0 writes the binary file (PETSc's open would fail on rank 0 only).
+  if (!rank0_can_create(path, comm_)) return "the system could not be written to " + path;
   ppe_->dump(path);
   return "system in " + path;
 }

@@ -1,5 +1,7 @@
 #pragma once
 #include <mpi.h>
+
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -26,6 +28,21 @@ inline bool any_rank(bool flag, MPI_Comm comm) {
   int in = flag ? 1 : 0, out = 0;
   MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_MAX, comm);
   return out != 0;
+}
+
+// Collective: whether rank 0 can create the file at path (it does, empty). For the dumps a
+// failure writes: a full or unwritable folder then costs the dump, not the diagnosis (a
+// collective writer's open would fail on some ranks only).
+inline bool rank0_can_create(const std::string& path, MPI_Comm comm) {
+  int rank = 0, ok = 0;
+  MPI_Comm_rank(comm, &rank);
+  if (rank == 0) {
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    ok = f != nullptr;
+    if (f) std::fclose(f);
+  }
+  MPI_Bcast(&ok, 1, MPI_INT, 0, comm);
+  return ok != 0;
 }
 
 // Exit codes (documented in docs/running.md).
