@@ -19,6 +19,7 @@ cpm_case(case_gauge_window cases/check_gauge_window.py)
 cpm_case(case_paddle_force cases/check_paddle_force.py)
 cpm_case(case_thin_plate cases/check_thin_plate.py)
 cpm_case(case_enclosed_void cases/check_enclosed_void.py)
+cpm_case(case_surface_sheet cases/check_surface_sheet.py)
 # Observed order of convergence (issue 5), the quick ladders of scripts/error_ladder.py.
 cpm_case(case_order_hydrostatic cases/check_convergence.py --case hydrostatic)
 cpm_case(case_order_dambreak cases/check_convergence.py --case dambreak)

@@ -56,6 +56,7 @@ void write_summary(Simulation& sim, const RunSettings& run, double wall_seconds,
   js.set("wall_crossings", sim.total_wall_crossings());
   js.set("wls_fallbacks", sim.total_fallbacks());
   js.set("enclosed_surface_particle_steps", sim.total_enclosed());
+  js.set("sheet_surface_particle_steps", sim.total_sheet());
   js.set("dt_reductions", sim.dt_reductions());
   js.set("ksp_failures", sim.ksp_failures());
   js.set("ksp_fallbacks", sim.ksp_fallbacks());

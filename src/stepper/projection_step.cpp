@@ -112,6 +112,7 @@ void Simulation::step_once() {
     ScopedPhase ph(ph_halo_);
     halo_.update(ps_, {}, {h_surface}, comm_);
   }
+  flag_surface_sheets();
   solve_pressure();
   {
     ScopedPhase ph(ph_halo_);
@@ -288,6 +289,46 @@ void Simulation::evaluate_at_current_positions() {
   stats_.n_fallback = glob[1];
   fallback_total_ += glob[1];
   stats_.volume_error = glob[2] > 0 ? gvol / glob[2] : 0;
+}
+
+// cpm.surface_neighbor_fraction: an interior fluid particle most of whose neighbourhood is free
+// surface (a sheet or jet one or two particles thick, or a particle left among falsely flagged
+// ones inside the water) gets p = 0 too. Unflagged, it is the only unknown among Dirichlet rows:
+// its pressure is its source over its diagonal, and the one-sided gradient -p_i sum_j a_ij
+// accelerates it into its neighbours (a jet landing behind the breakwater reached 4.8 m/s from
+// 2.5 m/s in 4 ms at 10 mm; docs/validation.md, session 30). One pass on the flags of the tests
+// above (it does not spread), then the ghosts' flags are refreshed.
+void Simulation::flag_surface_sheets() {
+  if (p_.surface_neighbor_fraction <= 0) return;
+  const int n = ps_.n_local();
+  std::int64_t* sf = ps_.integer(h_surface);
+  const std::int64_t* kind = ps_.integer(ps_.kind);
+  std::vector<int> add;
+  for (int i = 0; i < n; ++i) {
+    if (sf[i] || kind[i] != (int)Kind::Fluid) continue;
+    int m = 0, s = 0;
+    Real c[kDim] = {};
+    for (int e = nl_.offset[i]; e < nl_.offset[i + 1]; ++e) {
+      if (!st_.valid[e]) continue;
+      ++m;
+      s += sf[nl_.index[e]] && kind[nl_.index[e]] == (int)Kind::Fluid;
+      for (int d = 0; d < kDim; ++d) c[d] += st_.dx[(size_t)e * kDim + d];
+    }
+    if (m == 0 || s <= p_.surface_neighbor_fraction * m) continue;
+    add.push_back(i);
+    // The normal points away from the neighbours' centroid (zero if they are balanced).
+    Real len = 0;
+    for (int d = 0; d < kDim; ++d) len += c[d] * c[d];
+    len = std::sqrt(len);
+    for (int d = 0; d < kDim; ++d) normal_[(size_t)i * kDim + d] = len > 0 ? -c[d] / len : 0.0;
+  }
+  for (int i : add) sf[i] = surface_[i] = 1, surface_reason_[i] = 5;
+  long loc = (long)add.size(), glob = 0;
+  MPI_Allreduce(&loc, &glob, 1, MPI_LONG, MPI_SUM, comm_);
+  stats_.n_surface += glob;
+  sheet_total_ += glob;
+  ScopedPhase ph(ph_halo_);
+  halo_.update(ps_, {}, {h_surface}, comm_);
 }
 
 static std::string fallback_text(const SolveInfo& info) {

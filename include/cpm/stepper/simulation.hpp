@@ -28,6 +28,9 @@ struct StepParams {
   Real ppe_diagonal_shift = 0;  // relative shift of fluid PPE diagonals (0: none)
   Real surface_pnd_ratio = 0;  // also surface where n_i < ratio n0 (0: arc method only)
   Real surface_max_gap = 0;    // also surface where the neighbours leave an angular gap above this [rad] (0: off; input default 90 deg)
+  // Also surface where more than this fraction of the valid neighbourhood (mirrors included) is
+  // free surface by the tests above: a particle left inside a sheet of surface particles (0: off).
+  Real surface_neighbor_fraction = 0;
   WlsOptions wls;
   enum class Source { Pnd, Divergence, Mixed } source = Source::Mixed;
   Real gamma = 0.05;        // weight of the density term in the mixed source (fraction per step)
@@ -120,7 +123,8 @@ class Simulation {
   const std::vector<char>& enclosed() const { return enclosed_; }
   // Per owned particle (same order as surface()): which test put it on the free surface, the
   // first that did: 0 none (interior or fixed), 1 the arc method, 2 a refused second-order WLS
-  // fit, 3 the PND ratio (cpm.surface_pnd_ratio), 4 the angular gap (cpm.surface_max_gap).
+  // fit, 3 the PND ratio (cpm.surface_pnd_ratio), 4 the angular gap (cpm.surface_max_gap),
+  // 5 most of its neighbours on the surface (cpm.surface_neighbor_fraction).
   const std::vector<char>& surface_reason() const { return surface_reason_; }
   const std::vector<Real>& pnd() const { return pnd_; }
   // Density deficit of this step's evaluation, per owned particle: A/A0 - 1 with the Voronoi
@@ -137,6 +141,8 @@ class Simulation {
   long total_fallbacks() const { return fallback_total_; }
   // Particle-steps on which a surface particle was found on the rim of an enclosed void.
   long total_enclosed() const { return enclosed_total_; }
+  // Particle-steps put on the surface by cpm.surface_neighbor_fraction.
+  long total_sheet() const { return sheet_total_; }
   long dt_reductions() const { return dt_reductions_; }
   // Pressure solves that did not converge (each one fails its step; time.retries may redo it).
   long ksp_failures() const { return ksp_failures_; }
@@ -208,7 +214,7 @@ class Simulation {
   long step_ = 0;
   Real n0_ = 0;
   StepStats stats_;
-  long ksp_total_ = 0, n_rebuilds_ = 0, crossings_total_ = 0, fallback_total_ = 0, enclosed_total_ = 0;
+  long ksp_total_ = 0, n_rebuilds_ = 0, crossings_total_ = 0, fallback_total_ = 0, enclosed_total_ = 0, sheet_total_ = 0;
   std::unique_ptr<EnclosedVoids> voids_;  // only with cpm.enclosed_voids: report
   double seconds_stepping_ = 0;
   long dt_reductions_ = 0, first_step_ = 0, first_ksp_total_ = 0, ksp_failures_ = 0, ksp_fallbacks_ = 0;
@@ -238,6 +244,7 @@ class Simulation {
   void build_ppe_pattern();
   void choose_dt();
   void evaluate_at_current_positions();
+  void flag_surface_sheets();
   void hide_fixed_pairs();
   void solve_pressure();
   void fixed_row(int i, int kk);
