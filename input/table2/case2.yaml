@@ -13,7 +13,7 @@ walls:
   - {name: end, point: [4.0, 0.0], normal: [-1.0, 0.0]}
 physics: {density: 1000.0, gravity: [0.0, -9.81]}
 time: {end: 5.0, courant: 0.25, dt_max: 1.0e-3, retries: 2}
-cpm: {max_speed: 5.0, wall_min_distance: 0.25, density_relaxation_time: 0.02, ppe_diagonal_shift: 1.0e-6}
+cpm: {max_speed: 5.0, wall_min_distance: 0.25, density_relaxation_time: 0.02, ppe_diagonal_shift: 1.0e-6, surface_neighbor_fraction: 0.5}   # the last: a particle inside a sheet of surface particles gets p = 0 (docs/input.md, cpm)
 parts:
   wavemaker: {wall: paddle, depth: 0.14, height: 0.07, start_time: 0.0}
   structures:
@@ -21,7 +21,7 @@ parts:
     blocks:
       - {name: breakwater, x: 0.0, width: 0.02, height: 0.10}
   viscosity: {nu: 1.0e-6}
-  shifting: {beta: 0.01, surface_band: tangential, speed: local, strain_length: 0.15}   # beta / L0 = 2 per m; U = the particle's own speed, at least 0.15 m times its strain rate (0.07 m fails case 3 at 5 mm; docs/input.md, parts.shifting; docs/validation.md, sessions 25, 28 and 29)
+  shifting: {beta: 0.01, surface_band: tangential, speed: local, strain_length: 0.07}   # beta / L0 = 2 per m; U = the particle's own speed, at least 0.07 m times its strain rate (0.07 m alone failed case 3 at the toe at 5 mm, not with cpm.surface_neighbor_fraction; docs/input.md, parts.shifting; docs/validation.md, sessions 25 and 28-30)
   collision: {distance: 0.6, restitution: 0.2, contact_time: 1.0e-3}   # [s] L0 / (5 m/s): the impulse per second does not grow as the step shrinks (docs/validation.md, session 24)
   gauges:
     still_water_level: 0.14

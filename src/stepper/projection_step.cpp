@@ -295,8 +295,8 @@ void Simulation::evaluate_at_current_positions() {
 // surface (a sheet or jet one or two particles thick, or a particle left among falsely flagged
 // ones inside the water) gets p = 0 too. Unflagged, it is the only unknown among Dirichlet rows:
 // its pressure is its source over its diagonal, and the one-sided gradient -p_i sum_j a_ij
-// accelerates it into its neighbours (a jet landing behind the breakwater reached 4.8 m/s from
-// 2.5 m/s in 4 ms at 10 mm; docs/validation.md, session 30). One pass on the flags of the tests
+// accelerates it into its neighbours (a jet particle landing behind the breakwater went from 2.1
+// to 4.8 m/s in 10 ms at 10 mm; docs/validation.md, session 30). One pass on the flags of the tests
 // above (it does not spread), then the ghosts' flags are refreshed.
 void Simulation::flag_surface_sheets() {
   if (p_.surface_neighbor_fraction <= 0) return;
