@@ -327,6 +327,7 @@ void Simulation::flag_surface_sheets() {
   MPI_Allreduce(&loc, &glob, 1, MPI_LONG, MPI_SUM, comm_);
   stats_.n_surface += glob;
   sheet_total_ += glob;
+  if (glob == 0) return;  // collective: every rank skips the refresh together
   ScopedPhase ph(ph_halo_);
   halo_.update(ps_, {}, {h_surface}, comm_);
 }
