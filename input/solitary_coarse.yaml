@@ -1,5 +1,8 @@
 # Ren, Luo & Lin (2019) solitary wave over a submerged breakwater: the coarse twin of
 # input/solitary.yaml (L0 = 0.005 m instead of 0.0025 m, Courant-limited step) for quick looks.
+# Since session 34 it also sets cpm.surface_neighbor_fraction 0.5 and shifting.strain_length 0.07 m,
+# as input/table2/ does; input/solitary.yaml keeps the session-25 settings its 2.5 mm figures were
+# measured with until it is rerun (docs/validation.md, session 34).
 # Coordinates as in the paper: x = 0 at the breakwater's seaward face, paddle home at x = -2.5 m,
 # end wall at x = 4.0 m (flume length 6.5 m); y = 0 on the bed.
 scene: solitary wave over a submerged breakwater (coarse)
@@ -13,7 +16,7 @@ walls:
   - {name: end, point: [4.0, 0.0], normal: [-1.0, 0.0]}
 physics: {density: 1000.0, gravity: [0.0, -9.81]}
 time: {end: 5.0, courant: 0.25, dt_max: 1.0e-3, retries: 2}
-cpm: {max_speed: 5.0, wall_min_distance: 0.25, density_relaxation_time: 0.02, ppe_diagonal_shift: 1.0e-6}
+cpm: {max_speed: 5.0, wall_min_distance: 0.25, density_relaxation_time: 0.02, ppe_diagonal_shift: 1.0e-6, surface_neighbor_fraction: 0.5}   # the last: a particle inside a sheet of surface particles gets p = 0 (docs/input.md, cpm)
 parts:
   wavemaker: {wall: paddle, depth: 0.14, height: 0.07, start_time: 0.0}
   structures:
@@ -21,7 +24,7 @@ parts:
     blocks:
       - {name: breakwater, x: 0.0, width: 0.02, height: 0.10}
   viscosity: {nu: 1.0e-6}
-  shifting: {beta: 0.01, surface_band: tangential, speed: local}   # beta / L0 = 2 per m; U = the particle's own speed (docs/input.md, parts.shifting; docs/validation.md, session 25)
+  shifting: {beta: 0.01, surface_band: tangential, speed: local, strain_length: 0.07}   # beta / L0 = 2 per m; U = the particle's own speed, at least 0.07 m times its strain rate (0.07 m alone failed case 3 at the toe at 5 mm, not with cpm.surface_neighbor_fraction; docs/input.md, parts.shifting; docs/validation.md, sessions 25 and 28-30)
   collision: {distance: 0.6, restitution: 0.2, contact_time: 1.0e-3}   # [s] L0 / (5 m/s): the impulse per second does not grow as the step shrinks (docs/validation.md, session 24)
   gauges:
     still_water_level: 0.14
