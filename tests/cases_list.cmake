@@ -12,6 +12,8 @@ set_tests_properties(case_flume_flat_long PROPERTIES LABELS "case;slow")
 cpm_case(case_solitary_coarse cases/check_solitary_coarse.py)
 set_tests_properties(case_solitary_coarse PROPERTIES LABELS "case;slow")
 cpm_case(case_restart cases/check_restart.py)
+# cpm.ppe_gather: the same state to the last bit at 1, 2, 3, 4 ranks and after a restart.
+cpm_case(case_reproducible cases/check_reproducible.py)
 cpm_case(case_fields_output cases/check_fields_output.py)
 cpm_case(case_stop_and_kill cases/check_stop_and_kill.py)
 cpm_case(case_failures cases/check_failures.py)

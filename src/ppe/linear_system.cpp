@@ -4,6 +4,7 @@
 
 #include <petscksp.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "cpm/core/log.hpp"
@@ -18,14 +19,35 @@ namespace cpm {
 
 struct LinearSystem::Impl {
   MPI_Comm comm;
+  // The communicator of the PETSc objects: `comm`, or PETSC_COMM_SELF on rank 0 when the system
+  // is gathered (`gather`); the other ranks then hold no PETSc objects (`solver_rank` false).
+  MPI_Comm pcomm;
+  bool gather = false;
+  bool solver_rank = true;
   std::string prefix;
   Mat A = nullptr;
   Vec b = nullptr, x = nullptr, x0 = nullptr;
   KSP ksp = nullptr;
   KSP fallback = nullptr;  // made on the first failed solve (prefix <prefix>fallback_)
   int n_local = -1;
+  // Gathered mode (rank 0): rows per rank and their offsets, the canonical (key-sorted) index of
+  // each global row, and for each canonical COO slot the gathered entry it takes its value from.
+  std::vector<int> g_rows, g_row_off, g_ents, g_ent_off;
+  std::vector<std::int64_t> g_canon;
+  std::vector<int> g_order;
+  std::vector<double> g_buf, g_buf2;
+  std::vector<std::int64_t> keys;  // this rank's row keys (set_row_keys)
+  int n_entries_local = 0;
   void make_ksp();
   SolveInfo info(KSP k) const;
+  void pattern(int n, const std::vector<std::int64_t>& rows, const std::vector<std::int64_t>& cols);
+  void values(const double* v, const double* rhs);
+  void rhs(const double* r);
+  SolveInfo solve_here(double* xv);
+  // Gathered mode: owned-row data of every rank onto rank 0 (in global row order), and back.
+  int n_rank_rows() const { return (int)keys.size(); }
+  void gather_rows(const double* local, std::vector<double>& global) const;
+  void scatter_rows(const std::vector<double>& global, double* local) const;
   ~Impl() {
     if (fallback) KSPDestroy(&fallback);
     if (A) MatDestroy(&A);
@@ -78,10 +100,15 @@ static std::vector<std::pair<std::string, std::string>> insert_defaults(
 }
 
 LinearSystem::LinearSystem(MPI_Comm comm, const std::string& prefix,
-                           const std::vector<std::pair<std::string, std::string>>& yaml_options)
+                           const std::vector<std::pair<std::string, std::string>>& yaml_options, bool gather)
     : impl_(std::make_unique<Impl>()) {
   impl_->comm = comm;
   impl_->prefix = prefix;
+  impl_->gather = gather;
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  impl_->pcomm = gather ? PETSC_COMM_SELF : comm;
+  impl_->solver_rank = !gather || rank == 0;
   std::vector<std::pair<std::string, std::string>> opts = default_options();
   for (auto& kv : yaml_options) {
     bool found = false;
@@ -106,7 +133,7 @@ LinearSystem::LinearSystem(MPI_Comm comm, const std::string& prefix,
     }
   if (!has_threshold) fb.push_back({"pc_hypre_boomeramg_strong_threshold", "0.5"});
   insert_defaults(prefix + "fallback_", fb);
-  impl_->make_ksp();
+  if (impl_->solver_rank) impl_->make_ksp();
 }
 
 SolveInfo LinearSystem::Impl::info(KSP k) const {
@@ -127,94 +154,224 @@ SolveInfo LinearSystem::Impl::info(KSP k) const {
 void LinearSystem::Impl::make_ksp() {
   if (fallback) KSPDestroy(&fallback);
   if (ksp) KSPDestroy(&ksp);
-  CPM_PETSC(KSPCreate(comm, &ksp));
+  CPM_PETSC(KSPCreate(pcomm, &ksp));
   CPM_PETSC(KSPSetOptionsPrefix(ksp, prefix.c_str()));
   CPM_PETSC(KSPSetFromOptions(ksp));
 }
 
 LinearSystem::~LinearSystem() = default;
 
-void LinearSystem::set_pattern(int n_rows_local, const std::vector<std::int64_t>& rows,
-                               const std::vector<std::int64_t>& cols) {
-  auto& m = *impl_;
-  if (m.A) MatDestroy(&m.A);
-  CPM_PETSC(MatCreate(m.comm, &m.A));
-  CPM_PETSC(MatSetSizes(m.A, n_rows_local, n_rows_local, PETSC_DETERMINE, PETSC_DETERMINE));
-  CPM_PETSC(MatSetType(m.A, MATAIJ));
+void LinearSystem::Impl::pattern(int n, const std::vector<std::int64_t>& rows,
+                                 const std::vector<std::int64_t>& cols) {
+  if (A) MatDestroy(&A);
+  CPM_PETSC(MatCreate(pcomm, &A));
+  CPM_PETSC(MatSetSizes(A, n, n, PETSC_DETERMINE, PETSC_DETERMINE));
+  CPM_PETSC(MatSetType(A, MATAIJ));
   std::vector<PetscInt> r(rows.begin(), rows.end()), c(cols.begin(), cols.end());
-  CPM_PETSC(MatSetPreallocationCOO(m.A, (PetscCount)r.size(), r.data(), c.data()));
+  CPM_PETSC(MatSetPreallocationCOO(A, (PetscCount)r.size(), r.data(), c.data()));
   // Collective: the vectors and the KSP are PETSc objects of the whole communicator, so they are
   // made anew on every rank when any rank's row count changed (at 3 ranks or more one rank's
   // count may change while another's does not).
-  if (any_rank(n_rows_local != m.n_local, m.comm)) {
-    if (m.b) VecDestroy(&m.b);
-    if (m.x) VecDestroy(&m.x);
-    if (m.x0) VecDestroy(&m.x0);
-    CPM_PETSC(MatCreateVecs(m.A, &m.x, &m.b));
-    CPM_PETSC(VecDuplicate(m.x, &m.x0));
-    m.n_local = n_rows_local;
-    m.make_ksp();  // a KSP cannot change its operator's local sizes
+  if (any_rank(n != n_local, pcomm)) {
+    if (b) VecDestroy(&b);
+    if (x) VecDestroy(&x);
+    if (x0) VecDestroy(&x0);
+    CPM_PETSC(MatCreateVecs(A, &x, &b));
+    CPM_PETSC(VecDuplicate(x, &x0));
+    n_local = n;
+    make_ksp();  // a KSP cannot change its operator's local sizes
   }
+}
+
+void LinearSystem::set_row_keys(const std::vector<std::int64_t>& keys) { impl_->keys = keys; }
+
+// Gathered mode: every rank's rows, their keys and COO entries go to rank 0, which numbers the
+// rows by key (the canonical order, the same at every rank count) and keeps the entries of each
+// row in the order its owner gave them. Rank 0 then holds the same system, entry for entry, as a
+// 1-rank run would, and solves it with the same options on PETSC_COMM_SELF.
+void LinearSystem::set_pattern(int n_rows_local, const std::vector<std::int64_t>& rows,
+                               const std::vector<std::int64_t>& cols) {
+  auto& m = *impl_;
+  if (!m.gather) {
+    m.pattern(n_rows_local, rows, cols);
+    return;
+  }
+  if ((int)m.keys.size() != n_rows_local)
+    throw std::logic_error("LinearSystem: gathered mode needs set_row_keys for the owned rows");
+  int size = 1, rank = 0;
+  MPI_Comm_size(m.comm, &size);
+  MPI_Comm_rank(m.comm, &rank);
+  m.n_entries_local = (int)rows.size();
+  m.g_rows.assign(size, 0);
+  m.g_ents.assign(size, 0);
+  MPI_Gather(&n_rows_local, 1, MPI_INT, m.g_rows.data(), 1, MPI_INT, 0, m.comm);
+  MPI_Gather(&m.n_entries_local, 1, MPI_INT, m.g_ents.data(), 1, MPI_INT, 0, m.comm);
+  m.g_row_off.assign(size + 1, 0);
+  m.g_ent_off.assign(size + 1, 0);
+  for (int r = 0; r < size; ++r) {
+    m.g_row_off[r + 1] = m.g_row_off[r] + m.g_rows[r];
+    m.g_ent_off[r + 1] = m.g_ent_off[r] + m.g_ents[r];
+  }
+  const int N = m.g_row_off[size], E = m.g_ent_off[size];
+  std::vector<std::int64_t> keys(rank == 0 ? N : 0), gr(rank == 0 ? E : 0), gc(rank == 0 ? E : 0);
+  MPI_Gatherv(m.keys.data(), n_rows_local, MPI_INT64_T, keys.data(), m.g_rows.data(), m.g_row_off.data(),
+              MPI_INT64_T, 0, m.comm);
+  MPI_Gatherv(rows.data(), m.n_entries_local, MPI_INT64_T, gr.data(), m.g_ents.data(), m.g_ent_off.data(),
+              MPI_INT64_T, 0, m.comm);
+  MPI_Gatherv(cols.data(), m.n_entries_local, MPI_INT64_T, gc.data(), m.g_ents.data(), m.g_ent_off.data(),
+              MPI_INT64_T, 0, m.comm);
+  if (rank != 0) return;
+  // Global row g (rank-major, as the owners number them) -> canonical index (rank of its key).
+  std::vector<int> by_key(N);
+  for (int g = 0; g < N; ++g) by_key[g] = g;
+  std::sort(by_key.begin(), by_key.end(), [&](int a, int b) { return keys[a] < keys[b]; });
+  m.g_canon.assign(N, 0);
+  for (int k = 0; k < N; ++k) m.g_canon[by_key[k]] = k;
+  m.g_order.resize(E);
+  for (int e = 0; e < E; ++e) m.g_order[e] = e;
+  std::stable_sort(m.g_order.begin(), m.g_order.end(),
+                   [&](int a, int b) { return m.g_canon[gr[a]] < m.g_canon[gr[b]]; });
+  std::vector<std::int64_t> r2(E), c2(E);
+  for (int k = 0; k < E; ++k) {
+    r2[k] = m.g_canon[gr[m.g_order[k]]];
+    c2[k] = m.g_canon[gc[m.g_order[k]]];
+  }
+  m.pattern(N, r2, c2);
+}
+
+void LinearSystem::Impl::gather_rows(const double* local, std::vector<double>& global) const {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  const int n = rank == 0 ? g_row_off.back() : 0;
+  std::vector<double> byrank(n);
+  MPI_Gatherv(local, n_rank_rows(), MPI_DOUBLE, byrank.data(), g_rows.data(), g_row_off.data(), MPI_DOUBLE, 0, comm);
+  global.assign(n, 0.0);
+  for (int g = 0; g < n; ++g) global[g_canon[g]] = byrank[g];
+}
+
+void LinearSystem::Impl::scatter_rows(const std::vector<double>& global, double* local) const {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  const int n = rank == 0 ? g_row_off.back() : 0;
+  std::vector<double> byrank(n);
+  for (int g = 0; g < n; ++g) byrank[g] = global[g_canon[g]];
+  MPI_Scatterv(byrank.data(), g_rows.data(), g_row_off.data(), MPI_DOUBLE, local, n_rank_rows(), MPI_DOUBLE, 0,
+               comm);
+}
+
+void LinearSystem::Impl::values(const double* v, const double* r) {
+  CPM_PETSC(MatSetValuesCOO(A, v, INSERT_VALUES));
+  rhs(r);
+}
+
+void LinearSystem::Impl::rhs(const double* r) {
+  PetscScalar* pb;
+  CPM_PETSC(VecGetArray(b, &pb));
+  for (int i = 0; i < n_local; ++i) pb[i] = r[i];
+  CPM_PETSC(VecRestoreArray(b, &pb));
 }
 
 void LinearSystem::set_values(const std::vector<double>& values, const std::vector<double>& rhs) {
   auto& m = *impl_;
-  CPM_PETSC(MatSetValuesCOO(m.A, values.data(), INSERT_VALUES));
-  PetscScalar* pb;
-  CPM_PETSC(VecGetArray(m.b, &pb));
-  for (int i = 0; i < m.n_local; ++i) pb[i] = rhs[i];
-  CPM_PETSC(VecRestoreArray(m.b, &pb));
+  if (!m.gather) {
+    m.values(values.data(), rhs.data());
+    return;
+  }
+  int rank = 0;
+  MPI_Comm_rank(m.comm, &rank);
+  std::vector<double> ge(rank == 0 ? m.g_ent_off.back() : 0);
+  MPI_Gatherv(values.data(), m.n_entries_local, MPI_DOUBLE, ge.data(), m.g_ents.data(), m.g_ent_off.data(),
+              MPI_DOUBLE, 0, m.comm);
+  m.gather_rows(rhs.data(), m.g_buf2);
+  if (rank != 0) return;
+  m.g_buf.resize(ge.size());
+  for (size_t k = 0; k < ge.size(); ++k) m.g_buf[k] = ge[m.g_order[k]];
+  m.values(m.g_buf.data(), m.g_buf2.data());
 }
 
 void LinearSystem::set_rhs(const std::vector<double>& rhs) {
   auto& m = *impl_;
-  PetscScalar* pb;
-  CPM_PETSC(VecGetArray(m.b, &pb));
-  for (int i = 0; i < m.n_local; ++i) pb[i] = rhs[i];
-  CPM_PETSC(VecRestoreArray(m.b, &pb));
+  if (!m.gather) {
+    m.rhs(rhs.data());
+    return;
+  }
+  m.gather_rows(rhs.data(), m.g_buf2);
+  if (m.solver_rank) m.rhs(m.g_buf2.data());
+}
+
+SolveInfo LinearSystem::Impl::solve_here(double* xv) {
+  PetscScalar* px;
+  CPM_PETSC(VecGetArray(x, &px));
+  for (int i = 0; i < n_local; ++i) px[i] = xv[i];
+  CPM_PETSC(VecRestoreArray(x, &px));
+  CPM_PETSC(VecCopy(x, x0));
+  CPM_PETSC(KSPSetOperators(ksp, A, A));
+  CPM_PETSC(KSPSolve(ksp, b, x));
+  SolveInfo out = info(ksp);
+  if (!out.converged()) {
+    // Once more from the same initial guess with the fallback preconditioner (collective: the
+    // converged reason is the same on every rank). The system stays as it was for a dump.
+    if (!fallback) {
+      CPM_PETSC(KSPCreate(pcomm, &fallback));
+      CPM_PETSC(KSPSetOptionsPrefix(fallback, (prefix + "fallback_").c_str()));
+      CPM_PETSC(KSPSetFromOptions(fallback));
+    }
+    CPM_PETSC(VecCopy(x0, x));
+    CPM_PETSC(KSPSetOperators(fallback, A, A));
+    CPM_PETSC(KSPSolve(fallback, b, x));
+    const SolveInfo second = info(fallback);
+    out.failed_reason_text = out.reason_text;
+    out.failed_reason = out.reason;
+    out.fallback = true;
+    out.reason = second.reason;
+    out.reason_text = second.reason_text;
+    out.residual = second.residual;
+    out.iterations += second.iterations;
+  }
+  const PetscScalar* cx;
+  CPM_PETSC(VecGetArrayRead(x, &cx));
+  for (int i = 0; i < n_local; ++i) xv[i] = cx[i];
+  CPM_PETSC(VecRestoreArrayRead(x, &cx));
+  return out;
 }
 
 SolveInfo LinearSystem::solve(std::vector<double>& xv) {
   auto& m = *impl_;
-  PetscScalar* px;
-  CPM_PETSC(VecGetArray(m.x, &px));
-  for (int i = 0; i < m.n_local; ++i) px[i] = xv[i];
-  CPM_PETSC(VecRestoreArray(m.x, &px));
-  CPM_PETSC(VecCopy(m.x, m.x0));
-  CPM_PETSC(KSPSetOperators(m.ksp, m.A, m.A));
-  CPM_PETSC(KSPSolve(m.ksp, m.b, m.x));
-  SolveInfo info = m.info(m.ksp);
-  if (!info.converged()) {
-    // Once more from the same initial guess with the fallback preconditioner (collective: the
-    // converged reason is the same on every rank). The system stays as it was for a dump.
-    if (!m.fallback) {
-      CPM_PETSC(KSPCreate(m.comm, &m.fallback));
-      CPM_PETSC(KSPSetOptionsPrefix(m.fallback, (m.prefix + "fallback_").c_str()));
-      CPM_PETSC(KSPSetFromOptions(m.fallback));
-    }
-    CPM_PETSC(VecCopy(m.x0, m.x));
-    CPM_PETSC(KSPSetOperators(m.fallback, m.A, m.A));
-    CPM_PETSC(KSPSolve(m.fallback, m.b, m.x));
-    const SolveInfo second = m.info(m.fallback);
-    info.failed_reason_text = info.reason_text;
-    info.fallback = true;
-    info.reason = second.reason;
-    info.reason_text = second.reason_text;
-    info.residual = second.residual;
-    info.iterations += second.iterations;
+  if (!m.gather) return m.solve_here(xv.data());
+  m.gather_rows(xv.data(), m.g_buf);
+  SolveInfo out;
+  // What rank 0's solve says, for every rank: iterations, reason, fallback, the first solve's
+  // reason (when it fell back), and the residual.
+  int ints[4] = {0, 0, 0, 0};
+  double res = 0;
+  if (m.solver_rank) {
+    out = m.solve_here(m.g_buf.data());
+    ints[0] = out.iterations;
+    ints[1] = out.reason;
+    ints[2] = out.fallback ? 1 : 0;
+    res = out.residual;
+    ints[3] = out.failed_reason;
   }
-  const PetscScalar* cx;
-  CPM_PETSC(VecGetArrayRead(m.x, &cx));
-  for (int i = 0; i < m.n_local; ++i) xv[i] = cx[i];
-  CPM_PETSC(VecRestoreArrayRead(m.x, &cx));
-  return info;
+  MPI_Bcast(ints, 4, MPI_INT, 0, m.comm);
+  MPI_Bcast(&res, 1, MPI_DOUBLE, 0, m.comm);
+  m.scatter_rows(m.g_buf, xv.data());
+  if (!m.solver_rank) {
+    out.iterations = ints[0];
+    out.reason = ints[1];
+    out.reason_text = KSPConvergedReasons[ints[1]];
+    out.fallback = ints[2] != 0;
+    out.failed_reason = ints[3];
+    if (out.fallback) out.failed_reason_text = KSPConvergedReasons[ints[3]];
+    out.residual = res;
+  }
+  return out;
 }
 
 void LinearSystem::dump(const std::string& path) const {
   auto& m = *impl_;
-  if (!m.A) return;
+  if (!m.solver_rank || !m.A) return;
   PetscViewer v;
-  CPM_PETSC(PetscViewerBinaryOpen(m.comm, path.c_str(), FILE_MODE_WRITE, &v));
+  CPM_PETSC(PetscViewerBinaryOpen(m.pcomm, path.c_str(), FILE_MODE_WRITE, &v));
   CPM_PETSC(MatView(m.A, v));
   CPM_PETSC(VecView(m.b, v));
   CPM_PETSC(VecView(m.x0, v));

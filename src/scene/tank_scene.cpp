@@ -106,6 +106,7 @@ StepParams read_params(Config& cfg, Real L0) {
   p.surface_max_gap = nc.get_double("surface_max_gap", 90.0, 0.0, 180.0) * M_PI / 180.0;
   p.surface_neighbor_fraction = nc.get_double("surface_neighbor_fraction", 0.0, 0.0, 1.0);
   p.ppe_diagonal_shift = nc.get_double("ppe_diagonal_shift", 0.0, 0.0, 0.1);
+  p.ppe_gather = nc.get_bool("ppe_gather", false);
   p.wls.re = p.re;
   p.wls.scale = p.L0;
   p.wls.weight = parse_weight(nc.get_string("weight", "quadratic", {"one", "quadratic", "lsmps", "mps"}));

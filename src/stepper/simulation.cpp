@@ -130,7 +130,7 @@ void Simulation::initialize(const CellGrid& grid) {
     budget_names_.push_back("wall_push_" + (walls_.spec(w).name.empty() ? std::to_string(w) : walls_.spec(w).name));
   budget_.assign(budget_names_.size(), 0.0);
   walls_.set_time(t_);
-  ppe_ = std::make_unique<LinearSystem>(comm_, "ppe_", ppe_yaml_);
+  ppe_ = std::make_unique<LinearSystem>(comm_, "ppe_", ppe_yaml_, p_.ppe_gather);
   // First partition from the particles as generated (each rank holds a share).
   std::vector<int> counts(grid_.n_cells(), 0);
   const Real* x = ps_.real(ps_.pos);
@@ -252,12 +252,14 @@ bool Simulation::need_rebuild() {
 void Simulation::build_ppe_pattern() {
   const int n = ps_.n_local();
   const std::int64_t* row = ps_.integer(h_row);
-  std::vector<std::int64_t> rows, cols;
+  const std::int64_t* gid = ps_.integer(ps_.gid);
+  std::vector<std::int64_t> rows, cols, keys;
   coo_slot_.assign(nl_.n_entries(), -1);
   coo_diag_.assign(n, -1);
   for (int i = 0; i < n; ++i) {
     if (row[i] < 0) continue;
     coo_diag_[i] = (int)rows.size();
+    keys.push_back(gid[i]);
     rows.push_back(row[i]);
     cols.push_back(row[i]);
     for (int e = nl_.offset[i]; e < nl_.offset[i + 1]; ++e) {
@@ -273,6 +275,7 @@ void Simulation::build_ppe_pattern() {
   psol_.assign(n_rows_local_, 0.0);
   rhs_q_.assign(n_rows_local_, 0.0);
   qsol_.assign(n_rows_local_, 0.0);
+  ppe_->set_row_keys(keys);
   ppe_->set_pattern(n_rows_local_, rows, cols);
 }
 

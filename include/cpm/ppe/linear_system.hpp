@@ -18,6 +18,7 @@ struct SolveInfo {
   // strong threshold 0.5, options under <prefix>fallback_) was run from the same initial guess;
   // reason, residual are the fallback's, iterations the sum of both.
   bool fallback = false;
+  int failed_reason = 0;
   std::string failed_reason_text;
   bool converged() const { return reason > 0; }
 };
@@ -26,16 +27,25 @@ struct SolveInfo {
 // "ppe_". A solve that does not converge is run once more with a fallback solver (the same
 // options with BoomerAMG's strong threshold 0.5, under "ppe_fallback_"). The pattern is set
 // once per neighbour rebuild; values every step. PETSc types stay inside the implementation.
+//
+// Gathered mode (`gather`, cpm.ppe_gather): rank 0 collects the system, numbers its rows by
+// the keys given with set_row_keys (the particles' global ids), and solves it alone on
+// PETSC_COMM_SELF with the same options; the other ranks wait for the solution. The system and
+// so the solution are then the same to the last bit at every rank count: a verification mode
+// (the rest of the step is already partition-independent), not a production one.
 class LinearSystem {
  public:
   // Collective. Inserts defaults (code defaults overridden by `yaml_options`) into the PETSc
   // options database under the prefix unless the command line already set them.
   LinearSystem(MPI_Comm comm, const std::string& prefix,
-               const std::vector<std::pair<std::string, std::string>>& yaml_options);
+               const std::vector<std::pair<std::string, std::string>>& yaml_options, bool gather = false);
   ~LinearSystem();
   LinearSystem(const LinearSystem&) = delete;
   LinearSystem& operator=(const LinearSystem&) = delete;
 
+  // The keys of the owned rows, in row order (unique over all ranks); needed before set_pattern
+  // in gathered mode, ignored otherwise.
+  void set_row_keys(const std::vector<std::int64_t>& keys);
   // Collective. n_rows_local owned rows; COO (row, col) pairs in global numbering (duplicates
   // are summed). Rows of this rank are [row_begin, row_begin + n_rows_local).
   void set_pattern(int n_rows_local, const std::vector<std::int64_t>& rows,

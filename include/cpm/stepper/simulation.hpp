@@ -26,6 +26,9 @@ struct StepParams {
   Real arc_min_gap = 0;     // arc method: open arcs up to this wide [rad] do not make a surface particle
   Real arc_wall_skin = 0;   // arc method: circle points closer than this to a wall [m] are covered
   Real ppe_diagonal_shift = 0;  // relative shift of fluid PPE diagonals (0: none)
+  // Gather the pressure system onto rank 0 in particle-id order and solve it there: the run is
+  // then the same to the last bit at every rank count (cpm.ppe_gather; verification, not speed).
+  bool ppe_gather = false;
   Real surface_pnd_ratio = 0;  // also surface where n_i < ratio n0 (0: arc method only)
   Real surface_max_gap = 0;    // also surface where the neighbours leave an angular gap above this [rad] (0: off; input default 90 deg)
   // Also surface where more than this fraction of the valid neighbourhood (mirrors included) is
