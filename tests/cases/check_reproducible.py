@@ -14,6 +14,8 @@ count:
 The distributed solve (the default) is printed for comparison: it differs by round-off."""
 import glob
 import os
+import subprocess
+import sys
 import cpmtest as t
 import h5util
 
@@ -72,6 +74,15 @@ t.run(a, t.case("restart_dambreak.yaml"), 1, plain + "1")
 t.run(a, t.case("restart_dambreak.yaml"), 2, plain)
 print(f"for comparison, the distributed solve at 1 and 2 ranks: largest difference "
       f"{max_diff(state(plain + '1'), state(plain)):.3e}")
+
+# scripts/compare_runs.py --exact says so too (exit 0, "identical"), and reads the distributed
+# pair without --exact (exit 0 whatever it finds).
+script = os.path.join(t.ROOT, "scripts", "compare_runs.py")
+r = subprocess.run([sys.executable, script, runs[1], runs[4], "--exact"], capture_output=True, text=True)
+t.check(r.returncode == 0 and r.stdout.strip().endswith("identical"),
+        f"compare_runs.py --exact on the 1- and 4-rank dam breaks: exit {r.returncode}, last line '{r.stdout.strip().splitlines()[-1] if r.stdout.strip() else ''}'")
+r = subprocess.run([sys.executable, script, plain + "1", plain], capture_output=True, text=True)
+t.check(r.returncode == 0 and "max |dx|" in r.stdout, f"compare_runs.py on the distributed pair: exit {r.returncode}")
 
 # The breakwater flume at 10 mm to 1.0 s at 1 and 2 ranks.
 bw = variant("breakwater_10mm.yaml",
