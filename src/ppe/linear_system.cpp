@@ -5,7 +5,9 @@
 #include <petscksp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <stdexcept>
+#include <thread>
 
 #include "cpm/core/log.hpp"
 
@@ -341,28 +343,39 @@ SolveInfo LinearSystem::solve(std::vector<double>& xv) {
   m.gather_rows(xv.data(), m.g_buf);
   SolveInfo out;
   // What rank 0's solve says, for every rank: iterations, reason, fallback, the first solve's
-  // reason (when it fell back), and the residual.
-  int ints[4] = {0, 0, 0, 0};
-  double res = 0;
+  // reason (when it fell back), and the residual (all small integers, exact as doubles).
+  double msg[5] = {0, 0, 0, 0, 0};
+  MPI_Request req;
   if (m.solver_rank) {
     out = m.solve_here(m.g_buf.data());
-    ints[0] = out.iterations;
-    ints[1] = out.reason;
-    ints[2] = out.fallback ? 1 : 0;
-    res = out.residual;
-    ints[3] = out.failed_reason;
+    msg[0] = out.iterations;
+    msg[1] = out.reason;
+    msg[2] = out.fallback ? 1 : 0;
+    msg[3] = out.failed_reason;
+    msg[4] = out.residual;
+    MPI_Ibcast(msg, 5, MPI_DOUBLE, 0, m.comm, &req);
+    MPI_Wait(&req, MPI_STATUS_IGNORE);
+  } else {
+    // The other ranks wait for the serial solve without holding a core: a blocking broadcast
+    // busy-polls (Open MPI), which on a machine with fewer cores than ranks takes the core rank 0
+    // solves on. Polled with a sleep that grows to 1 ms: at most ~1 ms late on a solve of 10-1000 ms.
+    MPI_Ibcast(msg, 5, MPI_DOUBLE, 0, m.comm, &req);
+    int done = 0;
+    long us = 20;
+    for (MPI_Test(&req, &done, MPI_STATUS_IGNORE); !done; MPI_Test(&req, &done, MPI_STATUS_IGNORE)) {
+      std::this_thread::sleep_for(std::chrono::microseconds(us));
+      us = std::min(2 * us, 1000L);
+    }
   }
-  MPI_Bcast(ints, 4, MPI_INT, 0, m.comm);
-  MPI_Bcast(&res, 1, MPI_DOUBLE, 0, m.comm);
   m.scatter_rows(m.g_buf, xv.data());
   if (!m.solver_rank) {
-    out.iterations = ints[0];
-    out.reason = ints[1];
-    out.reason_text = KSPConvergedReasons[ints[1]];
-    out.fallback = ints[2] != 0;
-    out.failed_reason = ints[3];
-    if (out.fallback) out.failed_reason_text = KSPConvergedReasons[ints[3]];
-    out.residual = res;
+    out.iterations = (int)msg[0];
+    out.reason = (int)msg[1];
+    out.reason_text = KSPConvergedReasons[out.reason];
+    out.fallback = msg[2] != 0;
+    out.failed_reason = (int)msg[3];
+    if (out.fallback) out.failed_reason_text = KSPConvergedReasons[out.failed_reason];
+    out.residual = msg[4];
   }
   return out;
 }
