@@ -1,5 +1,5 @@
 """The coarse breakwater case (input/solitary_coarse.yaml) to 5 s at 1 and 2 ranks (slow test,
-about 70 min): it completes, no particle passes a wall or enters the breakwater, and K_T and K_R
+1-2 h on the 2-core machine; session 36: 3,438 s + 3,337 s beside the rest of the suite, passed): it completes, no particle passes a wall or enters the breakwater, and K_T and K_R
 at 2 ranks lie within 1 % of 1 rank.
 
 Both runs set `cpm.ppe_gather: true` (the pressure system gathered onto rank 0 in particle-id
@@ -25,7 +25,7 @@ open(yaml, "w").write(src.replace("\ncpm: {", "\ncpm: {ppe_gather: true, ", 1))
 res, steps, last = {}, {}, {}
 for ranks in (1, 2):
     out = os.path.join(a.work, f"np{ranks}")
-    # about 40 min at 1 rank and 30 at 2 on the 2-core machine: the default 900 s limit stopped it
+    # 5,336 steps, about 45-60 min at each rank count on the 2-core machine: the default 900 s limit stopped it
     t.run(a, yaml, ranks, out, timeout=3 * 3600)
     s = t.summary(out)
     g = s["results"]["gauges"]
