@@ -343,7 +343,7 @@ SolveInfo LinearSystem::solve(std::vector<double>& xv) {
   m.gather_rows(xv.data(), m.g_buf);
   SolveInfo out;
   // What rank 0's solve says, for every rank: iterations, reason, fallback, the first solve's
-  // reason (when it fell back), and the residual (all small integers, exact as doubles).
+  // reason (when it fell back), and the residual, in one message (the integers are exact as doubles).
   double msg[5] = {0, 0, 0, 0, 0};
   MPI_Request req;
   if (m.solver_rank) {

@@ -1,6 +1,7 @@
 """The coarse breakwater case (input/solitary_coarse.yaml) to 5 s at 1 and 2 ranks (slow test,
-1-2 h on the 2-core machine; session 36: 3,438 s + 3,337 s beside the rest of the suite, passed): it completes, no particle passes a wall or enters the breakwater, and K_T and K_R
-at 2 ranks lie within 1 % of 1 rank.
+1-2 h on the 2-core machine; session 36: 3,438 s + 3,337 s beside the rest of the suite,
+passed): it completes, no particle passes a wall or enters the breakwater, and K_T and K_R at
+2 ranks lie within 1 % of 1 rank.
 
 Both runs set `cpm.ppe_gather: true` (the pressure system gathered onto rank 0 in particle-id
 order): everything else in a step is partition-independent, so the two runs must then be the
