@@ -3,7 +3,12 @@
 #include <mpi.h>
 #include <petscsys.h>
 
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <map>
 
 namespace cpm {
@@ -29,6 +34,21 @@ PetscClassId phase_class() {
 double wall_time() {
   using namespace std::chrono;
   return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+double resident_mib() {
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (!f) return 0;
+  long size = 0, resident = 0;
+  const int got = std::fscanf(f, "%ld %ld", &size, &resident);
+  std::fclose(f);
+  return got == 2 ? (double)resident * (double)sysconf(_SC_PAGESIZE) / (1024.0 * 1024.0) : 0.0;
+}
+
+double peak_resident_mib() {
+  struct rusage u;
+  if (getrusage(RUSAGE_SELF, &u) != 0) return 0;
+  return std::max((double)u.ru_maxrss / 1024.0, resident_mib());  // kilobytes on Linux
 }
 
 PhaseId register_phase(const std::string& name) {

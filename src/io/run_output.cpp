@@ -30,6 +30,9 @@ void write_summary(Simulation& sim, const RunSettings& run, double wall_seconds,
   const double per_step = steps > 0 ? step_s / steps : 0;
   const double us_pps = (steps > 0 && n > 0) ? 1e6 * step_s / ((double)steps * n) : 0;
   auto phases = phase_times(sim.comm());
+  double peak = peak_resident_mib(), peak_max = 0, peak_sum = 0;
+  MPI_Allreduce(&peak, &peak_max, 1, MPI_DOUBLE, MPI_MAX, sim.comm());
+  MPI_Allreduce(&peak, &peak_sum, 1, MPI_DOUBLE, MPI_SUM, sim.comm());
   Json parts;
   for (auto& p : sim.parts()) {
     Json j;
@@ -49,6 +52,8 @@ void write_summary(Simulation& sim, const RunSettings& run, double wall_seconds,
   js.set("seconds_stepping", step_s);
   js.set("seconds_per_step", per_step);
   js.set("us_per_particle_step", us_pps);
+  js.set("peak_rss_mib_max", peak_max);
+  js.set("peak_rss_mib_total", peak_sum);
   js.set("ksp_iterations_total", sim.total_ksp_iterations());
   js.set("ksp_iterations_mean", sim.step_count() > 0 ? (double)sim.total_ksp_iterations() / sim.step_count() : 0.0);
   js.set("ksp_iterations_this_run", sim.ksp_iterations_this_run());
@@ -84,6 +89,7 @@ void write_summary(Simulation& sim, const RunSettings& run, double wall_seconds,
   std::printf("\n== cpm benchmark ==\nparticles %ld  ranks %d  steps %ld  wall %.3f s\n", n, size, steps, wall_seconds);
   std::printf("seconds per step %.5f  microseconds per particle-step %.3f  KSP iterations/step %.1f\n",
               per_step, us_pps, sim.step_count() > 0 ? (double)sim.total_ksp_iterations() / sim.step_count() : 0.0);
+  std::printf("peak memory %.1f MiB on the largest rank, %.1f MiB over all ranks\n", peak_max, peak_sum);
   std::printf("%-14s %10s %10s %7s %8s\n", "phase", "min [s]", "max [s]", "% step", "calls");
   for (auto& p : phases)
     std::printf("%-14s %10.4f %10.4f %7.1f %8ld\n", p.name.c_str(), p.min, p.max,

@@ -2,7 +2,8 @@
 positions and velocities; a restart on 2 ranks from a 1-rank checkpoint matches to the solver
 tolerance; the series files after a restart have neither duplicated nor lost rows, and the sums of
 the energy budget (energy_budget.csv: what shifting and the walls gave the water) go on from the
-checkpoint's values rather than from zero."""
+checkpoint's values rather than from zero. performance.csv (one row per log line: the interval's
+seconds per step, memory, per-phase seconds) is kept up to the checkpoint and continued the same way."""
 import csv
 import glob
 import os
@@ -10,7 +11,10 @@ import cpmtest as t
 import h5util
 
 a = t.args()
-yaml = t.case("restart_dambreak.yaml")
+# The test input with log lines every 25 steps (they drive performance.csv; nothing else changes).
+yaml = os.path.join(a.work, "restart_dambreak_logged.yaml")
+os.makedirs(a.work, exist_ok=True)
+open(yaml, "w").write(open(t.case("restart_dambreak.yaml")).read().replace("log_interval: 0", "log_interval: 25"))
 
 
 def ckpts(out):
@@ -32,7 +36,7 @@ for ranks in (1, 2):
     # start from a fresh folder holding the series files, then restart there.
     resumed = os.path.join(a.work, f"resumed_np{ranks}")
     os.makedirs(resumed, exist_ok=True)
-    for name in ("diagnostics.csv", "energy_budget.csv"):
+    for name in ("diagnostics.csv", "energy_budget.csv", "performance.csv"):
         open(os.path.join(resumed, name), "w").write(open(os.path.join(straight, name)).read())
     t.run(a, yaml, ranks, resumed, ["--restart", first])
     A = h5util.last_fields(straight, ["position", "velocity"])
@@ -50,6 +54,16 @@ for ranks in (1, 2):
     t.check(len(ba) == len(bb) and [r[0] for r in ba] == [r[0] for r in bb] and bdev < 1e-9 and shift > 0,
             f"{ranks} rank(s): energy_budget.csv after restart: {len(bb)} rows (straight {len(ba)}), sums differ by "
             f"{bdev:.1e} J/m (< 1e-9; shifting gave up to {shift:.2e} J/m)")
+    pa = list(csv.DictReader(open(os.path.join(straight, "performance.csv"))))
+    pb = list(csv.DictReader(open(os.path.join(resumed, "performance.csv"))))
+    sane = all(float(r["seconds_per_step"]) > 0 and float(r["rss_mib_max"]) > 0 and
+               float(r["rss_mib_total"]) >= float(r["rss_mib_max"]) and
+               float(r["peak_rss_mib_max"]) >= float(r["rss_mib_max"]) and
+               0 < float(r["solve"]) <= 1.05 * float(r["seconds_per_step"]) and float(r["ksp_iterations_per_step"]) > 0
+               for r in pa + pb)
+    t.check(len(pa) > 0 and [(r["time"], r["step"]) for r in pa] == [(r["time"], r["step"]) for r in pb] and sane,
+            f"{ranks} rank(s): performance.csv after restart: {len(pb)} rows (straight {len(pa)}), the same "
+            f"times and steps; every rate, memory and the solve phase positive and solve <= the step: {sane}")
 
 # A 1-rank checkpoint continued on 2 ranks.
 straight = os.path.join(a.work, "straight_np1")

@@ -38,4 +38,9 @@ class ScopedPhase {
 
 double wall_time();
 
+// Not collective. This process's resident memory now and its peak so far, in MiB (Linux:
+// /proc/self/statm and getrusage; 0 where the system does not tell).
+double resident_mib();
+double peak_resident_mib();
+
 }  // namespace cpm
