@@ -666,7 +666,8 @@ void Simulation::run(long log_interval) {
   const long step0 = step_;  // a restart begins at the checkpoint's step
   int rank = 0;
   MPI_Comm_rank(comm_, &rank);
-  // Phases registered later than this (none in the parts of this code) are left out of the rows.
+  // Phases registered later than this (`checkpoint`, at the first checkpoint written) are left out
+  // of the rows.
   const std::vector<std::string> names = phase_names();
   SeriesFile perf;
   if (rank == 0 && log_interval > 0) {
