@@ -670,11 +670,13 @@ void Simulation::run(long log_interval) {
   // of the rows.
   const std::vector<std::string> names = phase_names();
   SeriesFile perf;
-  if (rank == 0 && log_interval > 0) {
+  // A restart without step lines still trims the file's rows after the checkpoint (if it has one).
+  const std::string perf_path = out_dir_ + "/performance.csv";
+  if (rank == 0 && (log_interval > 0 || (restart_time() >= 0 && std::ifstream(perf_path)))) {
     std::string head = "time,step,wall_seconds,seconds_per_step,ksp_iterations_per_step,rss_mib_max,rss_mib_total,"
                        "peak_rss_mib_max";
     for (auto& n : names) head += "," + column_name(n);
-    perf.open(out_dir_ + "/performance.csv", head + "\n", restart_time());
+    perf.open(perf_path, head + "\n", restart_time());
   }
   auto phase_max = [&]() {
     std::vector<double> v(names.size(), 0.0);

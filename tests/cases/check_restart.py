@@ -14,7 +14,9 @@ a = t.args()
 # The test input with log lines every 25 steps (they drive performance.csv; nothing else changes).
 yaml = os.path.join(a.work, "restart_dambreak_logged.yaml")
 os.makedirs(a.work, exist_ok=True)
-open(yaml, "w").write(open(t.case("restart_dambreak.yaml")).read().replace("log_interval: 0", "log_interval: 25"))
+text = open(t.case("restart_dambreak.yaml")).read()
+t.check("log_interval: 0" in text, "the test input has `log_interval: 0` to replace")
+open(yaml, "w").write(text.replace("log_interval: 0", "log_interval: 25"))
 
 
 def ckpts(out):
@@ -36,8 +38,16 @@ for ranks in (1, 2):
     # start from a fresh folder holding the series files, then restart there.
     resumed = os.path.join(a.work, f"resumed_np{ranks}")
     os.makedirs(resumed, exist_ok=True)
-    for name in ("diagnostics.csv", "energy_budget.csv", "performance.csv"):
+    for name in ("diagnostics.csv", "energy_budget.csv"):
         open(os.path.join(resumed, name), "w").write(open(os.path.join(straight, name)).read())
+    # performance.csv's rows after the checkpoint get a rate of -1: the restart must drop them
+    # (and write its own), else the check below sees them.
+    ck_step = int(os.path.basename(first).split("_")[1].split(".")[0])
+    with open(os.path.join(straight, "performance.csv")) as f:
+        lines = f.read().splitlines()
+    marked = [lines[0]] + [",".join(c[:3] + ["-1"] + c[4:]) if int(c[1]) > ck_step else l
+                           for l in lines[1:] for c in [l.split(",")]]
+    open(os.path.join(resumed, "performance.csv"), "w").write("\n".join(marked) + "\n")
     t.run(a, yaml, ranks, resumed, ["--restart", first])
     A = h5util.last_fields(straight, ["position", "velocity"])
     B = h5util.last_fields(resumed, ["position", "velocity"])
@@ -56,13 +66,14 @@ for ranks in (1, 2):
             f"{bdev:.1e} J/m (< 1e-9; shifting gave up to {shift:.2e} J/m)")
     pa = list(csv.DictReader(open(os.path.join(straight, "performance.csv"))))
     pb = list(csv.DictReader(open(os.path.join(resumed, "performance.csv"))))
-    sane = all(float(r["seconds_per_step"]) > 0 and float(r["rss_mib_max"]) > 0 and
+    sane = all(None not in r and None not in r.values() and float(r["seconds_per_step"]) > 0 and float(r["rss_mib_max"]) > 0 and
                float(r["rss_mib_total"]) >= float(r["rss_mib_max"]) and
                float(r["peak_rss_mib_max"]) >= float(r["rss_mib_max"]) and
                0 < float(r["solve"]) <= 1.05 * float(r["seconds_per_step"]) and float(r["ksp_iterations_per_step"]) > 0
                for r in pa + pb)
     t.check(len(pa) > 0 and [(r["time"], r["step"]) for r in pa] == [(r["time"], r["step"]) for r in pb] and sane,
-            f"{ranks} rank(s): performance.csv after restart: {len(pb)} rows (straight {len(pa)}), the same "
+            f"{ranks} rank(s): performance.csv after restart: {len(pb)} rows (straight {len(pa)}; "
+            f"{sum(int(r['step']) > ck_step for r in pb)} after the checkpoint's step {ck_step} rewritten), the same "
             f"times and steps; every rate, memory and the solve phase positive and solve <= the step: {sane}")
 
 # A 1-rank checkpoint continued on 2 ranks.
