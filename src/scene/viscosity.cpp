@@ -5,7 +5,14 @@
 // Gotoh et al. 2001, Shao & Gotoh 2005): nu_t,i = (C_s L0)^2 |S_i|, |S| = sqrt(2 S:S) from the
 // WLS velocity gradient, and the term is (nu + nu_t,i) lap v_i (the gradient of nu_t is left out).
 // Or Prandtl's mixing length (`mixing_length: l` [m]): nu_t,i = l^2 |S_i|, a length of the flow
-// rather than of the particles, so the model does not fade as L0 is refined.
+// rather than of the particles, so the model does not fade as L0 is refined. With `kappa: K`
+// the length is Prandtl's wall law near solid boundaries, l_i = min(l, K d_i) (Escudier's
+// mixing length, K = 0.41 von Karman's constant), d_i the distance to the nearest fixed
+// (structure) particle or wall: no eddy is larger than its distance to a solid boundary, free-slip
+// or not. Without it the particle-scale velocity noise of the water squeezed into the bed-face
+// corner in front of a breakwater (|S| ~ 1000 1/s) made nu_t = l^2 |S| reach 0.1 m^2/s there
+// (5 mm flume, l = 0.01 m), the largest of the whole flow. The fixed particles never move: their
+// positions are gathered once, onto every rank.
 // At free-surface particles (and where the second-order fit was refused) the one-sided WLS
 // Laplacian can be anti-diffusive, so by default the term is left out there (`free_surface:
 // skip`). `free_surface: mps` gives them the MPS Laplacian instead (Koshizuka & Oka 1996),
@@ -27,6 +34,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "cpm/core/error.hpp"
 #include "cpm/core/log.hpp"
@@ -44,6 +52,8 @@ class Viscosity : public Part {
     cs_ = cfg.get_double("smagorinsky", 0.0, 0.0, 0.5);
     lm_ = cfg.get_double("mixing_length", 0.0, 0.0, 10.0);
     if (cs_ > 0 && lm_ > 0) cfg.fail("mixing_length", "give either smagorinsky or mixing_length, not both");
+    kappa_ = cfg.get_double("kappa", 0.0, 0.0, 1.0);
+    if (kappa_ > 0 && !(lm_ > 0)) cfg.fail("kappa", "needs mixing_length (the wall law limits Prandtl's length)");
     surface_mps_ = cfg.get_string("free_surface", "skip", {"skip", "mps"}) == "mps";
     implicit_ = cfg.get_bool("implicit", false);
     rtol_ = cfg.get_double("rtol", 1e-10, 1e-15, 1e-2);
@@ -73,8 +83,10 @@ class Viscosity : public Part {
     // field: it moves with the particles through rebuilds and checkpoints.
     const std::int64_t* surf = ps.integer(sim.h_surface);
     Real img[kDim];
-    const Real l2 = lm_ > 0 ? lm_ * lm_ : cs_ * cs_ * sim.params().L0 * sim.params().L0;
-    const bool eddy = l2 > 0;
+    const Real l2_flow = lm_ > 0 ? lm_ * lm_ : cs_ * cs_ * sim.params().L0 * sim.params().L0;
+    const bool eddy = l2_flow > 0;
+    if (kappa_ > 0 && !fixed_gathered_) gather_fixed(sim);
+    const Real* x = ps.real(ps.pos);
     nut_local_max_ = 0;
     const Real re = sim.params().re;
     if (implicit_) {
@@ -117,6 +129,7 @@ class Viscosity : public Part {
         Real ss = 0;  // 2 S:S with S = (g + g^T) / 2
         for (int c = 0; c < kDim; ++c)
           for (int d = 0; d < kDim; ++d) ss += 0.5 * (g[c][d] + g[d][c]) * (g[c][d] + g[d][c]);
+        const Real l2 = kappa_ > 0 ? wall_length2(sim, &x[(size_t)i * kDim]) : l2_flow;
         const Real nut = l2 * std::sqrt(ss);
         nut_local_max_ = std::max(nut_local_max_, nut);
         nu += nut;
@@ -162,12 +175,69 @@ class Viscosity : public Part {
     if (cs_ > 0 || lm_ > 0) {
       if (cs_ > 0) out.set("smagorinsky", cs_);
       if (lm_ > 0) out.set("mixing_length", lm_);
+      if (kappa_ > 0) out.set("kappa", kappa_);
       out.set("free_surface", surface_mps_ ? "mps" : "skip");
       out.set("nu_t_max", nut_run_max_);  // largest eddy viscosity of the run [m^2/s] (steps of this run)
     }
   }
 
  private:
+  // Every fixed particle's position, on every rank (collective; once: they never move).
+  void gather_fixed(Simulation& sim) {
+    const ParticleStore& ps = sim.particles();
+    const std::int64_t* kind = ps.integer(ps.kind);
+    const Real* x = ps.real(ps.pos);
+    std::vector<Real> mine;
+    for (int i = 0; i < ps.n_local(); ++i)
+      if (kind[i] == (int)Kind::Fixed) mine.insert(mine.end(), &x[(size_t)i * kDim], &x[(size_t)i * kDim] + kDim);
+    int size = 1;
+    MPI_Comm_size(sim.comm(), &size);
+    int nm = (int)mine.size();
+    std::vector<int> counts(size), offs(size + 1, 0);
+    MPI_Allgather(&nm, 1, MPI_INT, counts.data(), 1, MPI_INT, sim.comm());
+    for (int r = 0; r < size; ++r) offs[r + 1] = offs[r] + counts[r];
+    fixed_.resize(offs[size]);
+    MPI_Allgatherv(mine.data(), nm, MPI_DOUBLE, fixed_.data(), counts.data(), offs.data(), MPI_DOUBLE, sim.comm());
+    for (int d = 0; d < kDim; ++d) {
+      box_lo_[d] = std::numeric_limits<Real>::infinity();
+      box_hi_[d] = -std::numeric_limits<Real>::infinity();
+    }
+    for (size_t k = 0; k < fixed_.size(); k += kDim)
+      for (int d = 0; d < kDim; ++d) {
+        box_lo_[d] = std::min(box_lo_[d], fixed_[k + d]);
+        box_hi_[d] = std::max(box_hi_[d], fixed_[k + d]);
+      }
+    fixed_gathered_ = true;
+  }
+  // l_i^2 = min(l, kappa d_i)^2, d_i to the nearest fixed particle or wall.
+  Real wall_length2(Simulation& sim, const Real* xi) const {
+    const Real reach = lm_ / kappa_;  // beyond it the flow's length applies
+    Real d = reach;
+    const Walls& walls = sim.walls();
+    for (int w = 0; w < walls.size(); ++w)
+      d = std::min(d, std::max<Real>(0, walls.planes().distance(w, xi)));
+    Real out2 = 0;  // squared distance from the fixed particles' bounding box
+    for (int k = 0; k < kDim; ++k) {
+      const Real e = std::max({box_lo_[k] - xi[k], xi[k] - box_hi_[k], Real(0)});
+      out2 += e * e;
+    }
+    if (!fixed_.empty() && out2 < d * d) {
+      Real best = d * d;
+      for (size_t k = 0; k < fixed_.size(); k += kDim) {
+        Real r2 = 0;
+        for (int c = 0; c < kDim; ++c) r2 += (xi[c] - fixed_[k + c]) * (xi[c] - fixed_[k + c]);
+        best = std::min(best, r2);
+      }
+      d = std::sqrt(best);
+    }
+    const Real l = std::min(lm_, kappa_ * d);
+    return l * l;
+  }
+
+  Real kappa_ = 0;
+  bool fixed_gathered_ = false;
+  std::vector<Real> fixed_;
+  Real box_lo_[kDim] = {}, box_hi_[kDim] = {};
   Real nu_ = 0, cs_ = 0, lm_ = 0, nut_local_max_ = 0, nut_run_max_ = 0, mps_coef_ = 0;
   bool surface_mps_ = false, implicit_ = false;
   PhaseId phase_ = 0, solve_phase_ = 0;

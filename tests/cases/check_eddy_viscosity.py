@@ -7,7 +7,10 @@ of the run) comes from the first step, in which the top row still gets the visco
 free-surface flags the part reads are those of the previous step's evaluation, and there is none
 before the first step. It must be l^2 |S| there within 0.5 % (the WLS gradient is second order;
 the second row would be 2.8 % lower), the same at 1 and 2 ranks; and the other key,
-`smagorinsky`, must scale with (C_s L0)^2 the same way."""
+`smagorinsky`, must scale with (C_s L0)^2 the same way. With `kappa` (Prandtl's wall law,
+l_i = min(l, kappa d_i), d_i the distance to the nearest wall) and l = 0.05 m, the largest
+l_i^2 |S_i| moves from the wall columns to the first column at least l / kappa = 0.122 m from the
+side walls (x = 0.125 m), 1.35 % lower: nu_t_max must be that lattice maximum within 0.5 %."""
 import math
 import os
 import cpmtest as t
@@ -37,6 +40,26 @@ for key, val, l2 in (("mixing_length", ell, ell * ell), ("smagorinsky", cs, (cs 
                 f"({100 * (v['nu_t_max'] / ref - 1):+.3f} %)")
     r1, r2 = res[(key, 1)], res[(key, 2)]
     t.check(abs(r1 - r2) <= 1e-9 * r1, f"{key}: 1 and 2 ranks agree ({r1:.9e} / {r2:.9e})")
+# kappa: the lattice maximum of min(l, kappa d)^2 |S| over the first step's particles (the
+# initial lattice x = (i + 1/2) L0, y = (j + 1/2) L0; d = distance to the bed or a side wall).
+def S_at(px, py):
+    return 2 * amp * w * k * math.sqrt(math.cos(k * px) ** 2 * math.cosh(k * py) ** 2 +
+                                       math.sin(k * px) ** 2 * math.sinh(k * py) ** 2) / math.sinh(k * h)
+ell_k, kappa = 0.05, 0.41
+want = max(min(ell_k, kappa * min(px, 1.0 - px, py)) ** 2 * S_at(px, py)
+           for px in [(i + 0.5) * L0 for i in range(100)] for py in [(j + 0.5) * L0 for j in range(48)])
+plain = ell_k ** 2 * S
+text = src.replace("parts:\n", f"parts:\n  viscosity: {{nu: 0.0, mixing_length: {ell_k}, kappa: {kappa}}}\n", 1)
+path = os.path.join(a.work, "kappa.yaml")
+open(path, "w").write(text)
+for n in (1, 2):
+    out = os.path.join(a.work, f"kappa_np{n}")
+    t.run(a, path, n, out, ["--max-steps", "2"])
+    v = t.summary(out)["results"]["viscosity"]
+    t.check(abs(v["nu_t_max"] - want) / want < 0.005 and v.get("kappa") == kappa,
+            f"kappa {kappa}, l = {ell_k} m, {n} rank(s): nu_t_max {v['nu_t_max']:.5e} vs the lattice maximum of "
+            f"min(l, kappa d)^2 |S| {want:.5e} ({100 * (v['nu_t_max'] / want - 1):+.3f} %; without the wall law "
+            f"{plain:.5e}, {100 * (want / plain - 1):+.2f} %)")
 # free_surface: mps gives the surface particles (flagged from the second step on) the MPS form
 # with nu_t from the first-order gradient: the run goes on, the summary says so, and the largest
 # nu_t stays that of the first step's second-order fit (the first-order value at the top row of
@@ -59,4 +82,10 @@ open(path, "w").write(bad)
 r = t.run(a, path, 1, os.path.join(a.work, "both"), ["--max-steps", "1"], expect_code=None)
 t.check(r.returncode != 0 and "mixing_length" in (r.stdout + r.stderr),
         f"both keys: exit {r.returncode}, message names mixing_length")
+bad = src.replace("parts:\n", "parts:\n  viscosity: {nu: 0.0, kappa: 0.41}\n", 1)
+path = os.path.join(a.work, "kappa_alone.yaml")
+open(path, "w").write(bad)
+r = t.run(a, path, 1, os.path.join(a.work, "kappa_alone"), ["--max-steps", "1"], expect_code=None)
+t.check(r.returncode != 0 and "kappa" in (r.stdout + r.stderr),
+        f"kappa without mixing_length: exit {r.returncode}, message names kappa")
 t.done()
