@@ -10,8 +10,9 @@
 // mixing length, K = 0.41 von Karman's constant), d_i the distance to the nearest fixed
 // (structure) particle or wall: no eddy is larger than its distance to a solid boundary, free-slip
 // or not. Without it the particle-scale velocity noise of the water squeezed into the bed-face
-// corner in front of a breakwater (|S| ~ 1000 1/s) made nu_t = l^2 |S| reach 0.1 m^2/s there
-// (5 mm flume, l = 0.01 m), the largest of the whole flow. The fixed particles never move: their
+// corner in front of a breakwater (|S| ~ 1000 1/s) made nu_t = l^2 |S| reach 0.1-0.3 m^2/s there
+// (5 mm flume, l = 0.01 m), the largest of the whole flow. d to a structure is measured to the
+// nearest fixed particle's centre (L0/2 inside the block's face), to a wall to its plane. The fixed particles never move: their
 // positions are gathered once, onto every rank.
 // At free-surface particles (and where the second-order fit was refused) the one-sided WLS
 // Laplacian can be anti-diffusive, so by default the term is left out there (`free_surface:

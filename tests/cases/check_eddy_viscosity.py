@@ -60,6 +60,9 @@ for n in (1, 2):
             f"kappa {kappa}, l = {ell_k} m, {n} rank(s): nu_t_max {v['nu_t_max']:.5e} vs the lattice maximum of "
             f"min(l, kappa d)^2 |S| {want:.5e} ({100 * (v['nu_t_max'] / want - 1):+.3f} %; without the wall law "
             f"{plain:.5e}, {100 * (want / plain - 1):+.2f} %)")
+    res[("kappa", n)] = v["nu_t_max"]
+t.check(abs(res[("kappa", 1)] - res[("kappa", 2)]) <= 1e-9 * res[("kappa", 1)],
+        f"kappa: 1 and 2 ranks agree ({res[('kappa', 1)]:.9e} / {res[('kappa', 2)]:.9e})")
 # free_surface: mps gives the surface particles (flagged from the second step on) the MPS form
 # with nu_t from the first-order gradient: the run goes on, the summary says so, and the largest
 # nu_t stays that of the first step's second-order fit (the first-order value at the top row of
