@@ -2,10 +2,12 @@
 // global datasets) at an interval of simulation time, and DIR/fields.xdmf, one temporal
 // collection of Polyvertex grids that ParaView opens as a time series. Vectors are stored with
 // three components (z = 0) as ParaView expects.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "cpm/core/error.hpp"
 #include "cpm/core/timer.hpp"
 #include "cpm/core/series_file.hpp"
 #include "cpm/io/h5file.hpp"
@@ -17,13 +19,20 @@ namespace cpm {
 namespace {
 const std::vector<std::string> kFieldNames = {"position", "velocity", "pressure", "vorticity",
                                               "free_surface", "kind", "global_id", "rank"};
+// Written only where a part stores it: the eddy viscosity of parts.viscosity's closures.
+const char* const kEddy = "eddy_viscosity";
 }
 
 class FieldOutput : public Part {
  public:
   FieldOutput(Config& cfg, const std::string& dir) : dir_(dir) {
     interval_ = cfg.require_double("interval", 1e-9, 1e9);
-    names_ = cfg.get_string_list("names", kFieldNames, kFieldNames);
+    std::vector<std::string> allowed = kFieldNames;
+    allowed.push_back(kEddy);
+    names_defaulted_ = !cfg.has("names");
+    names_ = cfg.get_string_list("names", kFieldNames, allowed);
+    file_ = cfg.file();
+    key_ = cfg.full_key("names");
     bool has_pos = false;
     for (auto& n : names_) has_pos = has_pos || n == "position";
     if (!has_pos) names_.insert(names_.begin(), "position");
@@ -32,6 +41,12 @@ class FieldOutput : public Part {
   unsigned setup(Simulation& sim) override {
     phase_ = register_phase("output");
     MPI_Comm_rank(sim.comm(), &rank_);
+    // The parts' set-up has run (field output is added after them): their fields exist now.
+    h_eddy_ = sim.particles().find_real(kEddy);
+    const bool want_eddy = std::find(names_.begin(), names_.end(), kEddy) != names_.end();
+    if (want_eddy && h_eddy_ < 0)
+      throw InputError(file_, key_, "'eddy_viscosity' needs an eddy-viscosity closure (parts.viscosity.mixing_length or smagorinsky)");
+    if (names_defaulted_ && h_eddy_ >= 0) names_.push_back(kEddy);
     if (rank_ == 0) std::filesystem::create_directories(dir_ + "/fields");
     MPI_Barrier(sim.comm());
     return kPostStep;  // the initial state is written by the post-step call after set-up
@@ -61,6 +76,9 @@ class FieldOutput : public Part {
   std::string dir_;
   Real interval_ = 0, next_ = 0;
   std::vector<std::string> names_;
+  bool names_defaulted_ = false;
+  std::string file_, key_;
+  ParticleStore::Handle h_eddy_ = -1;
   std::vector<double> times_;
   long n_global_ = 0;
   bool topology_written_ = false;
@@ -93,6 +111,7 @@ class FieldOutput : public Part {
       if (name == "pressure") f.write("pressure", ps.real(sim.h_pressure), n, 1);
       if (name == "free_surface") f.write("free_surface", ps.integer(sim.h_surface), n);
       if (name == "kind") f.write("kind", ps.integer(ps.kind), n);
+      if (name == kEddy) f.write(kEddy, ps.real(h_eddy_), n, 1);
       if (name == "global_id") f.write("global_id", ps.integer(ps.gid), n);
       if (name == "rank") {
         std::vector<std::int64_t> r(n, rank_);

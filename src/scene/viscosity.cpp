@@ -62,13 +62,18 @@ class Viscosity : public Part {
   const char* name() const override { return "viscosity"; }
   unsigned setup(Simulation& sim) override {
     phase_ = register_phase("viscosity");
+    stencil_phase_ = register_phase("viscous_stencils");  // its own WLS at r^k, inside "viscosity"
     if (implicit_) {
       solve_phase_ = register_phase("viscous_solve");
+      pattern_phase_ = register_phase("viscous_pattern");  // the matrix pattern, at each neighbour rebuild
       char buf[32];
       std::snprintf(buf, sizeof buf, "%g", rtol_);
       sys_ = std::make_unique<LinearSystem>(sim.comm(), "visc_", std::vector<std::pair<std::string, std::string>>{
                                                                     {"ksp_rtol", buf}, {"ksp_atol", "1e-14"}, {"pc_type", "bjacobi"}});
     }
+    // Each particle's eddy viscosity of the last step (0 where the term is left out), for the
+    // field output (`fields.names: eddy_viscosity`); recomputed every step, so not restored.
+    if (cs_ > 0 || lm_ > 0) h_nut_ = sim.particles().add_real("eddy_viscosity", 1, false);
     const Real L0 = sim.params().L0, re = sim.params().re;
     mps_coef_ = 2.0 * kDim / lattice_moment(L0, re, 2);  // 2 d / (lambda n0), lambda n0 = sum r^2 w
     return kForce | kTimeStep;
@@ -77,8 +82,11 @@ class Viscosity : public Part {
     ScopedPhase ph(phase_);
     ParticleStore& ps = sim.particles();
     const NeighborList& nl = sim.neighbors();
-    compute_geometry(ps, nl, sim.walls().planes(), sim.params().re, st_);
-    compute_wls(nl, sim.params().wls, st_);
+    {
+      ScopedPhase ps_ph(stencil_phase_);
+      compute_geometry(ps, nl, sim.walls().planes(), sim.params().re, st_);
+      compute_wls(nl, sim.params().wls, st_);
+    }
     const Real* v = ps.real(ps.vel);
     // Free-surface flags of the last evaluation (r* of the previous step), from the particle
     // field: it moves with the particles through rebuilds and checkpoints.
@@ -89,6 +97,8 @@ class Viscosity : public Part {
     if (kappa_ > 0 && !fixed_gathered_) gather_fixed(sim);
     const Real* x = ps.real(ps.pos);
     nut_local_max_ = 0;
+    Real* nut_field = h_nut_ >= 0 ? ps.real(h_nut_) : nullptr;
+    if (nut_field) std::fill(nut_field, nut_field + ps.n_local(), 0.0);
     const Real re = sim.params().re;
     if (implicit_) {
       nu_i_.assign(ps.n_local(), 0.0);
@@ -133,6 +143,7 @@ class Viscosity : public Part {
         const Real l2 = kappa_ > 0 ? wall_length2(sim, &x[(size_t)i * kDim]) : l2_flow;
         const Real nut = l2 * std::sqrt(ss);
         nut_local_max_ = std::max(nut_local_max_, nut);
+        nut_field[i] = nut;
         nu += nut;
       }
       if (implicit_) {
@@ -241,38 +252,59 @@ class Viscosity : public Part {
   Real box_lo_[kDim] = {}, box_hi_[kDim] = {};
   Real nu_ = 0, cs_ = 0, lm_ = 0, nut_local_max_ = 0, nut_run_max_ = 0, mps_coef_ = 0;
   bool surface_mps_ = false, implicit_ = false;
-  PhaseId phase_ = 0, solve_phase_ = 0;
+  PhaseId phase_ = 0, solve_phase_ = 0, stencil_phase_ = 0, pattern_phase_ = 0;
+  ParticleStore::Handle h_nut_ = -1;
   Real rtol_ = 1e-10, explicit_limit_min_ = std::numeric_limits<Real>::infinity();
   std::unique_ptr<LinearSystem> sys_;
   long pattern_rebuild_ = -1, solves_ = 0, iterations_ = 0;
   std::vector<Real> nu_i_, values_, rhs_, sol_, base_;  // base: v^k + dt a before the solve
   std::vector<char> use_mps_;
-  std::vector<int> slot_, diag_;  // COO slot of each list entry's 2x2 block, of each diagonal block
+  std::vector<int> slot_, diag_;  // COO slot of each list entry's block, of each diagonal block
+  // 1 where an entry's block is a full 2x2 one: a mirror image, whose wall rule may mix the
+  // components. The particle itself and real neighbours (R = I) store only their two diagonal
+  // terms: half the entries, for the COO set-up at each rebuild and for ILU alike.
+  std::vector<char> full_;
 
-  // Pattern: one 2x2 block per particle (unknowns 2 row + d) and per neighbour-list entry that
-  // has a row (owned, ghost, own mirror), whatever this step's valid flags and surface flags.
+  // A mirror image's velocity as R v + b: b the image of the zero velocity, R column by column.
+  void mirror_map(Simulation& sim, int mask, Real R[kDim][kDim], Real* b) const {
+    Real zero[kDim] = {}, unit[kDim], col[kDim];
+    sim.walls().image_velocity(mask, zero, b);
+    for (int k = 0; k < kDim; ++k) {
+      for (int d = 0; d < kDim; ++d) unit[d] = d == k ? 1.0 : 0.0;
+      sim.walls().image_velocity(mask, unit, col);
+      for (int d = 0; d < kDim; ++d) R[d][k] = col[d] - b[d];
+    }
+  }
+
+  // Pattern: one block per particle (unknowns 2 row + d) and per neighbour-list entry that has
+  // a row (owned, ghost, own mirror), whatever this step's valid flags and surface flags.
   void build_pattern(Simulation& sim) {
+    ScopedPhase ph(pattern_phase_);
     const ParticleStore& ps = sim.particles();
     const NeighborList& nl = sim.neighbors();
     const std::int64_t* row = ps.integer(sim.h_row);
     const int n = ps.n_local();
     std::vector<std::int64_t> rows, cols;
     slot_.assign(nl.n_entries(), -1);
+    full_.assign(nl.n_entries(), 0);
     diag_.assign(n, -1);
-    auto block = [&](std::int64_t r, std::int64_t c) {
+    auto block = [&](std::int64_t r, std::int64_t c, bool full) {
       int s0 = (int)rows.size();
       for (int a = 0; a < kDim; ++a)
         for (int b = 0; b < kDim; ++b) {
+          if (!full && a != b) continue;
           rows.push_back(kDim * r + a);
           cols.push_back(kDim * c + b);
         }
       return s0;
     };
     for (int i = 0; i < n; ++i) {
-      diag_[i] = block(row[i], row[i]);
+      diag_[i] = block(row[i], row[i], false);
       for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e) {
         const std::int64_t c = row[nl.index[e]];
-        if (c >= 0) slot_[e] = block(row[i], c);
+        if (c < 0) continue;
+        full_[e] = nl.mask[e] != 0;
+        slot_[e] = block(row[i], c, full_[e]);
       }
     }
     values_.assign(rows.size(), 0.0);
@@ -294,13 +326,13 @@ class Viscosity : public Part {
     const std::int64_t* kind = ps.integer(ps.kind);
     const Real dt = sim.dt(), re = sim.params().re;
     std::fill(values_.begin(), values_.end(), 0.0);
-    Real zero[kDim] = {}, b[kDim], unit[kDim], col[kDim];
+    Real b[kDim];
     for (int i = 0; i < n; ++i) {
       Real* rhs = &rhs_[(size_t)i * kDim];
       const bool fluid = kind[i] == (int)Kind::Fluid;
       for (int d = 0; d < kDim; ++d) {
         rhs[d] = v[(size_t)i * kDim + d] + (fluid ? dt * acc[(size_t)i * kDim + d] : 0.0);
-        values_[diag_[i] + d * kDim + d] = 1.0;
+        values_[diag_[i] + d] = 1.0;
         sol_[(size_t)i * kDim + d] = base_[(size_t)i * kDim + d] = rhs[d];
       }
       if (!fluid || !use_mps_[i]) continue;
@@ -309,24 +341,23 @@ class Viscosity : public Part {
       for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e) {
         if (!st_.valid[e]) continue;
         const Real c = nu_dt * (mps ? mps_coef_ * pnd_kernel(st_.r[e], re) : st_.lap[e]);
-        for (int d = 0; d < kDim; ++d) values_[diag_[i] + d * kDim + d] += c;
+        for (int d = 0; d < kDim; ++d) values_[diag_[i] + d] += c;
         // Neighbour value R v*_j + b: the identity for the particle itself, the wall rule's
-        // affine map for a mirror image (b from the zero velocity, R column by column).
+        // affine map for a mirror image.
         Real R[kDim][kDim] = {};
         if (nl.mask[e]) {
-          sim.walls().image_velocity(nl.mask[e], zero, b);
-          for (int k = 0; k < kDim; ++k) {
-            for (int d = 0; d < kDim; ++d) unit[d] = d == k ? 1.0 : 0.0;
-            sim.walls().image_velocity(nl.mask[e], unit, col);
-            for (int d = 0; d < kDim; ++d) R[d][k] = col[d] - b[d];
-          }
+          mirror_map(sim, nl.mask[e], R, b);
           for (int d = 0; d < kDim; ++d) rhs[d] += c * b[d];
         } else {
           for (int d = 0; d < kDim; ++d) R[d][d] = 1.0;
         }
         if (slot_[e] < 0) throw std::logic_error("viscosity: a neighbour without a row");
-        for (int a = 0; a < kDim; ++a)
-          for (int k = 0; k < kDim; ++k) values_[slot_[e] + a * kDim + k] -= c * R[a][k];
+        if (full_[e]) {
+          for (int a = 0; a < kDim; ++a)
+            for (int k = 0; k < kDim; ++k) values_[slot_[e] + a * kDim + k] -= c * R[a][k];
+        } else {
+          for (int a = 0; a < kDim; ++a) values_[slot_[e] + a] -= c * R[a][a];
+        }
       }
     }
     sys_->set_values(values_, rhs_);

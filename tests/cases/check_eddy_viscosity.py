@@ -10,10 +10,19 @@ the second row would be 2.8 % lower), the same at 1 and 2 ranks; and the other k
 `smagorinsky`, must scale with (C_s L0)^2 the same way. With `kappa` (Prandtl's wall law,
 l_i = min(l, kappa d_i), d_i the distance to the nearest wall) and l = 0.05 m, the largest
 l_i^2 |S_i| moves from the wall columns to the first column at least l / kappa = 0.122 m from the
-side walls (x = 0.125 m), 1.35 % lower: nu_t_max must be that lattice maximum within 0.5 %."""
+side walls (x = 0.125 m), 1.35 % lower: nu_t_max must be that lattice maximum within 0.5 %.
+The structure branch of `kappa` (d_i also to the nearest fixed particle's centre) is checked per
+particle with the field output's `eddy_viscosity`: the tank with a block on the bed, one step of
+1e-6 s (no shifting: the particles move 1e-7 m), with and without `kappa`. The velocity gradient is
+the same in both, so the ratio of the two fields is min(l, kappa d_i)^2 / l^2 exactly, d_i computed
+here from the written positions, walls and fixed particles: within 1e-4 at every fluid particle with
+a nonzero eddy viscosity, hundreds of them limited by the block, at 1 and 2 ranks (the fixed
+particles are gathered onto every rank)."""
 import math
 import os
 import cpmtest as t
+import h5util
+import numpy as np
 
 a = t.args()
 src = open(os.path.join(t.ROOT, "input", "ladder", "standing_wave.yaml")).read()
@@ -26,10 +35,10 @@ def S_at(px, py):
                                        math.sin(k * px) ** 2 * math.sinh(k * py) ** 2) / math.sinh(k * h)
 
 
-def case(name, viscosity):
-    """The standing wave with `parts.viscosity: {viscosity}`; returns the YAML path."""
+def case(name, viscosity, text=src):
+    """The standing wave (or `text`) with `parts.viscosity: {viscosity}`; returns the YAML path."""
     path = os.path.join(a.work, f"{name}.yaml")
-    open(path, "w").write(src.replace("parts:\n", f"parts:\n  viscosity: {{{viscosity}}}\n", 1))
+    open(path, "w").write(text.replace("parts:\n", f"parts:\n  viscosity: {{{viscosity}}}\n", 1))
     return path
 
 
@@ -42,8 +51,8 @@ def at_ranks(name, viscosity, steps):
         yield n, t.summary(out)
 
 
-def rejected(name, viscosity, word):
-    r = t.run(a, case(name, viscosity), 1, os.path.join(a.work, name), ["--max-steps", "1"], expect_code=None)
+def rejected(name, viscosity, word, text=src):
+    r = t.run(a, case(name, viscosity, text), 1, os.path.join(a.work, name), ["--max-steps", "1"], expect_code=None)
     t.check(r.returncode != 0 and word in (r.stdout + r.stderr), f"{name}: exit {r.returncode}, message names {word}")
 
 
@@ -78,6 +87,33 @@ for n, s in at_ranks("mps", f"nu: 0.0, mixing_length: {ell}, free_surface: mps",
             f"free_surface mps, {n} rank(s): {s['status']}, summary free_surface = {v.get('free_surface')}")
     t.check(abs(v["nu_t_max"] / res[("mixing_length", n)] - 1) < 0.05,
             f"free_surface mps, {n} rank(s): nu_t_max {v['nu_t_max']:.5e} within 5 % of the skip run's {res[('mixing_length', n)]:.5e}")
+# kappa at a structure: per-particle eddy viscosity with and without the wall law.
+blk = (src.replace("  shifting: {beta: 0.02}\n", "").replace("dt: 1.0e-3}", "dt: 1.0e-6}")
+       .replace("parts:\n", "parts:\n  structures: {blocks: [{name: block, x: 0.4, width: 0.06, height: 0.2}]}\n", 1)
+       + "fields: {interval: 1.0e-7, names: [eddy_viscosity, kind, global_id]}\n")
+t.check("shifting" not in blk and "dt: 1.0e-6" in blk, "block case: no shifting, dt 1e-6 s")
+for n in (1, 2):
+    f = {}
+    for name, visc in (("plain", f"nu: 0.0, mixing_length: {ell_k}"), ("wall", f"nu: 0.0, mixing_length: {ell_k}, kappa: {kappa}")):
+        out = os.path.join(a.work, f"block_{name}_np{n}")
+        t.run(a, case(f"block_{name}", visc, blk), n, out, ["--max-steps", "1"])
+        f[name] = h5util.last_fields(out, ["position", "eddy_viscosity", "kind"])
+    p, w = f["plain"], f["wall"]
+    fluid = p["kind"] == 0
+    xf = p["position"][p["kind"] == 1][:, :2]
+    x = p["position"][fluid][:, :2]
+    d_wall = np.minimum.reduce([x[:, 1], x[:, 0], 1.0 - x[:, 0]])
+    d_block = np.sqrt(((x[:, None, :] - xf[None, :, :]) ** 2).sum(-1)).min(axis=1)
+    want_r = np.minimum(ell_k, kappa * np.minimum(d_wall, d_block)) ** 2 / ell_k ** 2
+    nz = p["eddy_viscosity"][fluid] > 0
+    ratio = w["eddy_viscosity"][fluid][nz] / p["eddy_viscosity"][fluid][nz]
+    err = float(np.abs(ratio / want_r[nz] - 1).max()) if nz.any() else 1.0
+    by_block = int(((d_block < d_wall) & (kappa * d_block < ell_k))[nz].sum())
+    t.check(len(xf) == 120 and nz.sum() > 0.9 * fluid.sum() and by_block > 300 and err < 1e-4,
+            f"kappa at a block, {n} rank(s): {len(xf)} fixed particles; nu_t ratio vs min(l, kappa d)^2 / l^2 "
+            f"within {err:.2e} at {int(nz.sum())} of {int(fluid.sum())} fluid particles, {by_block} limited by the block")
+# the field without a closure: a one-line input error naming the key
+rejected("field_no_closure", "nu: 1.0e-6", "eddy_viscosity", src + "fields: {interval: 0.1, names: [eddy_viscosity]}\n")
 rejected("both", "nu: 0.0, mixing_length: 0.01, smagorinsky: 0.1", "mixing_length")
 rejected("kappa_alone", "nu: 0.0, kappa: 0.41", "kappa")
 t.done()

@@ -33,7 +33,7 @@ def variant(name, old, new):
 
 s = variant("with_parts", "parts:\n", "parts:\n  viscosity: {nu: 1.0e-6}\n  shifting: {beta: 0.02}\n")
 t.check(s["parts"] == ["viscosity", "shifting", "hydrostatic_check", "diagnostics", "checkpoint"], f"parts built: {s['parts']}")
-t.check(s["phase_names"] == core_phases + ["viscosity", "shifting"], f"phases: {s['phase_names']}")
+t.check(s["phase_names"] == core_phases + ["viscosity", "viscous_stencils", "shifting"], f"phases: {s['phase_names']}")
 
 # The divergence-only source needs no density-correction field.
 s = variant("divergence", "physics:", "cpm: {source: divergence}\nphysics:")
