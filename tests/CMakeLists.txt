@@ -36,7 +36,7 @@ cpm_mpi_test(test_config 1)
 cpm_unit(test_parallel)
 cpm_mpi_test(test_parallel 1 2 4)
 cpm_unit(test_ppe)
-cpm_mpi_test(test_ppe 1 2)
+cpm_mpi_test(test_ppe 1 2 4)
 
 # Case tests: run cpm on a YAML under tests/cases and check its outputs with a Python script.
 set(CPM_CASE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/cases)

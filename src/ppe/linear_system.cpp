@@ -40,6 +40,14 @@ struct LinearSystem::Impl {
   std::vector<double> g_buf, g_buf2;
   std::vector<std::int64_t> keys;  // this rank's row keys (set_row_keys)
   int n_entries_local = 0;
+  // Direct CSR assembly (the default; `-<prefix>cpm_assembly coo` for PETSc's COO): for each
+  // entry of the pattern, its slot in the values of the diagonal block (k < nnz_diag) or of the
+  // off-diagonal block (nnz_diag + k) of the assembled matrix.
+  bool coo = false;
+  std::vector<PetscInt> slot;
+  PetscInt nnz_diag = 0, nnz_off = 0;
+  void pattern_csr(int n, const std::vector<std::int64_t>& rows, const std::vector<std::int64_t>& cols);
+  void values_csr(const double* v);
   void make_ksp();
   SolveInfo info(KSP k) const;
   void pattern(int n, const std::vector<std::int64_t>& rows, const std::vector<std::int64_t>& cols);
@@ -122,6 +130,12 @@ LinearSystem::LinearSystem(MPI_Comm comm, const std::string& prefix,
     if (!found) opts.push_back(kv);
   }
   options_ = insert_defaults(prefix, opts);
+  {
+    char buf[16] = {0};
+    PetscBool has = PETSC_FALSE;
+    PetscOptionsGetString(nullptr, prefix.c_str(), "-cpm_assembly", buf, sizeof(buf), &has);
+    impl_->coo = has && std::string(buf) == "coo";
+  }
   // The fallback solver: the same options with BoomerAMG's strong threshold raised to 0.5
   // (fewer, stronger connections), under <prefix>fallback_ so that the command line can change it
   // on its own. A density-correction system of the 5 mm breakwater flume (t = 2.96 s) broke
@@ -166,11 +180,15 @@ LinearSystem::~LinearSystem() = default;
 void LinearSystem::Impl::pattern(int n, const std::vector<std::int64_t>& rows,
                                  const std::vector<std::int64_t>& cols) {
   if (A) MatDestroy(&A);
-  CPM_PETSC(MatCreate(pcomm, &A));
-  CPM_PETSC(MatSetSizes(A, n, n, PETSC_DETERMINE, PETSC_DETERMINE));
-  CPM_PETSC(MatSetType(A, MATAIJ));
-  std::vector<PetscInt> r(rows.begin(), rows.end()), c(cols.begin(), cols.end());
-  CPM_PETSC(MatSetPreallocationCOO(A, (PetscCount)r.size(), r.data(), c.data()));
+  if (coo) {
+    CPM_PETSC(MatCreate(pcomm, &A));
+    CPM_PETSC(MatSetSizes(A, n, n, PETSC_DETERMINE, PETSC_DETERMINE));
+    CPM_PETSC(MatSetType(A, MATAIJ));
+    std::vector<PetscInt> r(rows.begin(), rows.end()), c(cols.begin(), cols.end());
+    CPM_PETSC(MatSetPreallocationCOO(A, (PetscCount)r.size(), r.data(), c.data()));
+  } else {
+    pattern_csr(n, rows, cols);
+  }
   // Collective: the vectors and the KSP are PETSc objects of the whole communicator, so they are
   // made anew on every rank when any rank's row count changed (at 3 ranks or more one rank's
   // count may change while another's does not).
@@ -183,6 +201,179 @@ void LinearSystem::Impl::pattern(int n, const std::vector<std::int64_t>& rows,
     n_local = n;
     make_ksp();  // a KSP cannot change its operator's local sizes
   }
+}
+
+// The arrays of a matrix made on them (MatCreateSeqAIJWithArrays, MatCreateMPIAIJWithSplitArrays
+// do not copy): composed with the matrix, so that they live exactly as long as it does (a KSP may
+// hold the previous matrix for a while after the next pattern is made).
+namespace {
+// -log_view events of the direct assembly (PETSc's own MatSetPreallCOO / MatSetValuesCOO
+// events time the COO path).
+PetscLogEvent csr_event(const char* name) {
+  PetscLogEvent e = 0;
+  PetscLogEventRegister(name, MAT_CLASSID, &e);
+  return e;
+}
+PetscLogEvent ev_csr_pattern() {
+  static const PetscLogEvent e = csr_event("CpmMatPatternCSR");
+  return e;
+}
+PetscLogEvent ev_csr_values() {
+  static const PetscLogEvent e = csr_event("CpmMatValuesCSR");
+  return e;
+}
+struct CsrArrays {
+  std::vector<PetscInt> di, dj, oi, oj;
+  std::vector<PetscScalar> da, oa;
+};
+PetscErrorCode destroy_csr_arrays(void* p) {
+  delete static_cast<CsrArrays*>(p);
+  return 0;
+}
+}  // namespace
+
+// The pattern as CSR, split into the diagonal block (local columns) and the off-diagonal block
+// (global columns) of this rank's rows: the entries bucketed by row (a counting sort), each row's
+// columns sorted (insertion sort: rows hold a few tens of entries) and merged; the matrix is made
+// on these arrays, and every entry's slot in them is kept for values_csr. PETSc's COO set-up
+// (MatSetPreallocationCOO) sorts the whole entry list at each neighbour rebuild
+// (docs/validation.md, session 41).
+void LinearSystem::Impl::pattern_csr(int n, const std::vector<std::int64_t>& rows,
+                                     const std::vector<std::int64_t>& cols) {
+  PetscLogEventBegin(ev_csr_pattern(), 0, 0, 0, 0);
+  long long mine = n, before = 0;  // rows are numbered rank by rank
+  MPI_Exscan(&mine, &before, 1, MPI_LONG_LONG, MPI_SUM, pcomm);
+  int prank = 0, psize = 1;
+  MPI_Comm_rank(pcomm, &prank);
+  MPI_Comm_size(pcomm, &psize);
+  const std::int64_t rstart = prank == 0 ? 0 : before, rend = rstart + n;
+  const size_t ne = rows.size();
+  std::vector<PetscInt> start((size_t)n + 1, 0);
+  for (size_t k = 0; k < ne; ++k) {
+    const std::int64_t r = rows[k] - rstart;
+    if (r < 0 || r >= n) throw std::logic_error("LinearSystem: a pattern entry in a row of another rank");
+    ++start[(size_t)r + 1];
+  }
+  for (int r = 0; r < n; ++r) start[r + 1] += start[r];
+  std::vector<PetscInt> order(ne), fill(start.begin(), start.end() - 1);
+  for (size_t k = 0; k < ne; ++k) order[fill[rows[k] - rstart]++] = (PetscInt)k;
+  auto* m = new CsrArrays;
+  m->di.assign((size_t)n + 1, 0);
+  m->oi.assign((size_t)n + 1, 0);
+  m->dj.reserve(ne);
+  slot.assign(ne, 0);
+  for (int r = 0; r < n; ++r) {
+    PetscInt* b = order.data() + start[r];
+    PetscInt* e = order.data() + start[r + 1];
+    for (PetscInt* q = b + 1; q < e; ++q) {  // stable insertion sort by column
+      const PetscInt k = *q;
+      PetscInt* t = q;
+      while (t > b && cols[*(t - 1)] > cols[k]) {
+        *t = *(t - 1);
+        --t;
+      }
+      *t = k;
+    }
+    for (PetscInt* q = b; q != e; ++q) {
+      const std::int64_t c = cols[*q];
+      const bool fresh = q == b || c != cols[*(q - 1)];
+      if (c >= rstart && c < rend) {
+        if (fresh) m->dj.push_back((PetscInt)(c - rstart));
+        slot[*q] = (PetscInt)m->dj.size() - 1;
+      } else {
+        if (fresh) m->oj.push_back((PetscInt)c);
+        slot[*q] = -(PetscInt)m->oj.size();  // off-diagonal: -(position + 1) until nnz_diag is known
+      }
+    }
+    m->di[r + 1] = (PetscInt)m->dj.size();
+    m->oi[r + 1] = (PetscInt)m->oj.size();
+  }
+  nnz_diag = (PetscInt)m->dj.size();
+  nnz_off = (PetscInt)m->oj.size();
+  for (auto& s : slot)
+    if (s < 0) s = nnz_diag + (-s - 1);
+  m->da.assign(m->dj.size() + 1, 0.0);  // + 1: a valid pointer also for an empty block
+  m->oa.assign(m->oj.size() + 1, 0.0);
+  m->dj.push_back(0);
+  m->oj.push_back(0);
+  const std::vector<PetscInt> oj_global(m->oj.begin(), m->oj.end() - 1);
+  if (psize == 1) {
+    if (nnz_off) throw std::logic_error("LinearSystem: a column outside the matrix");
+    CPM_PETSC(MatCreateSeqAIJWithArrays(pcomm, n, n, m->di.data(), m->dj.data(), m->da.data(), &A));
+  } else {
+    CPM_PETSC(MatCreateMPIAIJWithSplitArrays(pcomm, n, n, PETSC_DETERMINE, PETSC_DETERMINE, m->di.data(),
+                                             m->dj.data(), m->da.data(), m->oi.data(), m->oj.data(),
+                                             m->oa.data(), &A));
+  }
+  PetscContainer box = nullptr;
+  CPM_PETSC(PetscContainerCreate(pcomm == MPI_COMM_NULL ? PETSC_COMM_SELF : pcomm, &box));
+  CPM_PETSC(PetscContainerSetPointer(box, m));
+  CPM_PETSC(PetscContainerSetUserDestroy(box, destroy_csr_arrays));
+  CPM_PETSC(PetscObjectCompose((PetscObject)A, "cpm_csr_arrays", (PetscObject)box));
+  CPM_PETSC(PetscContainerDestroy(&box));
+  CPM_PETSC(MatSetOption(A, MAT_NEW_NONZERO_LOCATION_ERR, PETSC_TRUE));
+  CPM_PETSC(MatSetOption(A, MAT_NO_OFF_PROC_ENTRIES, PETSC_TRUE));  // values_csr's assemblies exchange no stash
+  // The matrix must hold the arrays as given: values_csr writes into them by slot. The
+  // off-diagonal block's columns are local after assembly, numbered in ascending global order.
+  bool ok = true;
+  if (psize == 1) {
+    PetscScalar* v = nullptr;
+    CPM_PETSC(MatSeqAIJGetArray(A, &v));
+    ok = v == m->da.data();
+    CPM_PETSC(MatSeqAIJRestoreArray(A, &v));
+  } else {
+    Mat Ad = nullptr, Ao = nullptr;
+    const PetscInt* garray = nullptr;
+    CPM_PETSC(MatMPIAIJGetSeqAIJ(A, &Ad, &Ao, &garray));
+    PetscScalar *vd = nullptr, *vo = nullptr;
+    CPM_PETSC(MatSeqAIJGetArray(Ad, &vd));
+    CPM_PETSC(MatSeqAIJGetArray(Ao, &vo));
+    ok = vd == m->da.data() && vo == m->oa.data();
+    CPM_PETSC(MatSeqAIJRestoreArray(Ad, &vd));
+    CPM_PETSC(MatSeqAIJRestoreArray(Ao, &vo));
+    const PetscInt* aoj = nullptr;
+    PetscInt nr = 0;
+    PetscBool done = PETSC_FALSE;
+    const PetscInt* aoi = nullptr;
+    CPM_PETSC(MatGetRowIJ(Ao, 0, PETSC_FALSE, PETSC_FALSE, &nr, &aoi, &aoj, &done));
+    ok = ok && done && nr == n && aoi[n] == nnz_off;
+    for (PetscInt u = 0; ok && u < nnz_off; ++u) ok = garray[aoj[u]] == oj_global[u];
+    CPM_PETSC(MatRestoreRowIJ(Ao, 0, PETSC_FALSE, PETSC_FALSE, &nr, &aoi, &aoj, &done));
+  }
+  PetscLogEventEnd(ev_csr_pattern(), 0, 0, 0, 0);
+  if (!ok) throw std::logic_error("LinearSystem: the assembled matrix does not hold the CSR pattern as given");
+}
+
+// Values in pattern order, summed into the slots of the assembled blocks (duplicates in the
+// order given); the matrix's state is raised so that the next KSPSolve sets up its
+// preconditioner again.
+void LinearSystem::Impl::values_csr(const double* v) {
+  PetscLogEventBegin(ev_csr_values(), 0, 0, 0, 0);
+  PetscBool seq = PETSC_FALSE;
+  CPM_PETSC(PetscObjectTypeCompare((PetscObject)A, MATSEQAIJ, &seq));
+  Mat Ad = A, Ao = nullptr;
+  if (!seq) CPM_PETSC(MatMPIAIJGetSeqAIJ(A, &Ad, &Ao, nullptr));
+  PetscScalar *ad = nullptr, *ao = nullptr;
+  CPM_PETSC(MatSeqAIJGetArray(Ad, &ad));
+  std::fill(ad, ad + nnz_diag, 0.0);
+  if (Ao) {
+    CPM_PETSC(MatSeqAIJGetArray(Ao, &ao));
+    std::fill(ao, ao + nnz_off, 0.0);
+  }
+  for (size_t k = 0; k < slot.size(); ++k) {
+    const PetscInt s = slot[k];
+    if (s < nnz_diag) ad[s] += v[k];
+    else ao[s - nnz_diag] += v[k];
+  }
+  CPM_PETSC(MatSeqAIJRestoreArray(Ad, &ad));
+  if (Ao) CPM_PETSC(MatSeqAIJRestoreArray(Ao, &ao));
+  // The blocks' states rose with the restores; the parallel matrix's rises with an assembly
+  // (no stash to exchange, no new nonzeros: a short pass over the rows and one reduction).
+  if (!seq) {
+    CPM_PETSC(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
+    CPM_PETSC(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
+  }
+  PetscLogEventEnd(ev_csr_values(), 0, 0, 0, 0);
 }
 
 void LinearSystem::set_row_keys(const std::vector<std::int64_t>& keys) { impl_->keys = keys; }
@@ -262,7 +453,8 @@ void LinearSystem::Impl::scatter_rows(const std::vector<double>& global, double*
 }
 
 void LinearSystem::Impl::values(const double* v, const double* r) {
-  CPM_PETSC(MatSetValuesCOO(A, v, INSERT_VALUES));
+  if (coo) CPM_PETSC(MatSetValuesCOO(A, v, INSERT_VALUES));
+  else values_csr(v);
   rhs(r);
 }
 

@@ -23,8 +23,8 @@ struct SolveInfo {
   bool converged() const { return reason > 0; }
 };
 
-// A distributed sparse system (PETSc MatMPIAIJ by COO assembly, KSP) under the options prefix
-// "ppe_". A solve that does not converge is run once more with a fallback solver (the same
+// A distributed sparse system (PETSc MatAIJ made on its own CSR arrays, or by PETSc's COO
+// assembly with -<prefix>cpm_assembly coo; KSP) under an options prefix such as "ppe_". A solve that does not converge is run once more with a fallback solver (the same
 // options with BoomerAMG's strong threshold 0.5, under "ppe_fallback_"). The pattern is set
 // once per neighbour rebuild; values every step. PETSc types stay inside the implementation.
 //
