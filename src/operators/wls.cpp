@@ -25,7 +25,12 @@ Real weight_value(Weight w, Real r, Real re) {
   return 0;
 }
 
-bool cholesky_solve(int n, Real* A, Real* b, int nrhs, Real& cond) {
+namespace {
+// The Cholesky solve for a size known when compiling (N > 0: the loops unroll; the WLS fits of
+// every particle, twice per step with an implicit viscous term) or at run time (N = 0, n).
+template <int N>
+inline bool cholesky_solve_t(int n_rt, Real* A, Real* b, int nrhs, Real& cond) {
+  const int n = N > 0 ? N : n_rt;
   Real pmax = 0, pmin = 1e300;
   for (int j = 0; j < n; ++j) {
     Real s = A[j * n + j];
@@ -59,6 +64,16 @@ bool cholesky_solve(int n, Real* A, Real* b, int nrhs, Real& cond) {
     }
   }
   return true;
+}
+}  // namespace
+
+bool cholesky_solve(int n, Real* A, Real* b, int nrhs, Real& cond) {
+  switch (n) {
+    case kDim: return cholesky_solve_t<kDim>(n, A, b, nrhs, cond);
+    case kDim + 1: return cholesky_solve_t<kDim + 1>(n, A, b, nrhs, cond);
+    case kTaylor: return cholesky_solve_t<kTaylor>(n, A, b, nrhs, cond);
+    default: return cholesky_solve_t<0>(n, A, b, nrhs, cond);
+  }
 }
 
 void compute_geometry(const ParticleStore& ps, const NeighborList& nl, const MirrorPlanes& planes,
@@ -108,6 +123,14 @@ inline void taylor_basis(const Real* h, Real* P) {
 constexpr int kLapIdx[3] = {kDim == 2 ? 2 : 3, kDim == 2 ? 4 : 4, kDim == 2 ? -1 : 5};
 }  // namespace
 
+// Per particle: M = sum_j w_j^2 P_j P_j^T (the second-order Taylor basis P of the scaled offset)
+// and M1 its first-order (offset-only) block. The coefficients of neighbour j are linear
+// functionals of M^-1 w_j^2 P_j: the gradient its first kDim components, the Laplacian the sum of
+// the pure second derivatives. By the symmetry of M they are f^T M^-1 (w_j^2 P_j) = (M^-1 f)^T
+// (w_j^2 P_j), so M^-1 is applied to the kDim + 1 functionals f once per particle (kDim for the
+// first-order fit) and each neighbour costs kDim + 1 dot products, not a pair of triangular
+// solves. M, its factor, its condition estimate and so the refusals are those of solving for
+// every neighbour; the coefficients agree with that to round-off (test_wls).
 void compute_wls(const NeighborList& nl, const WlsOptions& opt, Stencils& st) {
   const long ne = nl.n_entries();
   const int n = nl.n_local();
@@ -119,15 +142,17 @@ void compute_wls(const NeighborList& nl, const WlsOptions& opt, Stencils& st) {
   st.n_fallback = 0;
   const Real s = opt.scale, inv_s = 1.0 / s, inv_s2 = inv_s * inv_s;
   constexpr int T = kTaylor;
+  constexpr int NF = kDim + 1;  // functionals: d/dx_d (d < kDim), the Laplacian
   Real M[T * T], M1[kDim * kDim], h[kDim], P[T];
-  std::vector<Real> rhs;  // columns: M^-1 P_j for each valid neighbour
+  Real G[NF * T], G1[kDim * kDim];  // columns M^-1 f, M1^-1 e_d
+  std::vector<Real> wP;              // w_j^2 P_j for each valid neighbour (T each)
   for (int i = 0; i < n; ++i) {
     for (int k = 0; k < T * T; ++k) M[k] = 0;
     for (int k = 0; k < kDim * kDim; ++k) M1[k] = 0;
     int nv = 0;
+    wP.resize((size_t)(nl.offset[i + 1] - nl.offset[i]) * T);
     for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e) {
       if (!st.valid[e]) continue;
-      ++nv;
       Real w = weight_value(opt.weight, st.r[e], opt.re);
       Real w2 = w * w;
       for (int d = 0; d < kDim; ++d) h[d] = st.dx[(size_t)e * kDim + d] * inv_s;
@@ -136,6 +161,9 @@ void compute_wls(const NeighborList& nl, const WlsOptions& opt, Stencils& st) {
         for (int b = 0; b <= a; ++b) M[a * T + b] += w2 * P[a] * P[b];
       for (int a = 0; a < kDim; ++a)
         for (int b = 0; b <= a; ++b) M1[a * kDim + b] += w2 * h[a] * h[b];
+      Real* q = &wP[(size_t)nv * T];
+      for (int a = 0; a < T; ++a) q[a] = P[a] * w2;
+      ++nv;
     }
     st.n_valid[i] = nv;
     for (int a = 0; a < T; ++a)
@@ -143,43 +171,44 @@ void compute_wls(const NeighborList& nl, const WlsOptions& opt, Stencils& st) {
     for (int a = 0; a < kDim; ++a)
       for (int b = a + 1; b < kDim; ++b) M1[a * kDim + b] = M1[b * kDim + a];
 
-    // Right-hand sides w_j^2 P_j for every valid neighbour, solved together.
-    rhs.assign((size_t)nv * T, 0.0);
-    std::vector<Real> rhs1((size_t)nv * kDim);
-    int c = 0;
-    for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e) {
-      if (!st.valid[e]) continue;
-      Real w = weight_value(opt.weight, st.r[e], opt.re);
-      for (int d = 0; d < kDim; ++d) h[d] = st.dx[(size_t)e * kDim + d] * inv_s;
-      taylor_basis(h, &rhs[(size_t)c * T]);
-      for (int a = 0; a < T; ++a) rhs[(size_t)c * T + a] *= w * w;
-      for (int d = 0; d < kDim; ++d) rhs1[(size_t)c * kDim + d] = w * w * h[d];
-      ++c;
-    }
+    for (int k = 0; k < NF * T; ++k) G[k] = 0;
+    for (int d = 0; d < kDim; ++d) G[d * T + d] = 1;
+    for (int k = 0; k < kDim; ++k) G[kDim * T + kLapIdx[k]] = 1;
+    for (int k = 0; k < kDim * kDim; ++k) G1[k] = 0;
+    for (int d = 0; d < kDim; ++d) G1[d * kDim + d] = 1;
     Real cond = 0, cond1 = 0;
-    bool ok2 = nv >= opt.min_neighbors && cholesky_solve(T, M, rhs.data(), nv, cond) &&
-               cond < opt.max_condition;
+    bool ok2 = nv >= opt.min_neighbors && cholesky_solve_t<T>(T, M, G, NF, cond) && cond < opt.max_condition;
     // First order needs a neighbourhood that is not nearly one-sided in a line: at least
     // kDim + 1 neighbours and a well-conditioned 2x2 fit; else the particle moves ballistically.
-    bool ok1 = nv >= kDim + 1 && cholesky_solve(kDim, M1, rhs1.data(), nv, cond1) && cond1 < opt.max_condition_first;
+    bool ok1 = nv >= kDim + 1 && cholesky_solve_t<kDim>(kDim, M1, G1, kDim, cond1) && cond1 < opt.max_condition_first;
     if (!ok2) {
       st.fallback[i] = 1;
       ++st.n_fallback;
     }
-    c = 0;
+    int c = 0;
     for (int e = nl.offset[i]; e < nl.offset[i + 1]; ++e) {
       if (!st.valid[e]) continue;
-      const Real* q = &rhs[(size_t)c * T];
-      if (ok2) {
-        for (int d = 0; d < kDim; ++d) st.grad[(size_t)e * kDim + d] = q[d] * inv_s;
-        Real l = 0;
-        for (int k = 0; k < kDim; ++k) l += q[kLapIdx[k]];
-        st.lap[e] = l * inv_s2;
-      }
+      const Real* q = &wP[(size_t)c * T];
+      Real* gr = &st.grad[(size_t)e * kDim];
+      Real* g1 = &st.grad1[(size_t)e * kDim];
       if (ok1)
-        for (int d = 0; d < kDim; ++d) st.grad1[(size_t)e * kDim + d] = rhs1[(size_t)c * kDim + d] * inv_s;
-      if (!ok2)  // a refused second-order fit keeps the first-order gradient, no Laplacian
-        for (int d = 0; d < kDim; ++d) st.grad[(size_t)e * kDim + d] = st.grad1[(size_t)e * kDim + d];
+        for (int d = 0; d < kDim; ++d) {
+          Real t = 0;
+          for (int a = 0; a < kDim; ++a) t += G1[d * kDim + a] * q[a];  // q[a] = w^2 h_a
+          g1[d] = t * inv_s;
+        }
+      if (ok2) {
+        for (int d = 0; d < kDim; ++d) {
+          Real t = 0;
+          for (int a = 0; a < T; ++a) t += G[d * T + a] * q[a];
+          gr[d] = t * inv_s;
+        }
+        Real l = 0;
+        for (int a = 0; a < T; ++a) l += G[kDim * T + a] * q[a];
+        st.lap[e] = l * inv_s2;
+      } else {  // a refused second-order fit keeps the first-order gradient, no Laplacian
+        for (int d = 0; d < kDim; ++d) gr[d] = g1[d];
+      }
       ++c;
     }
   }

@@ -88,6 +88,40 @@ INSTANTIATE_TEST_SUITE_P(Lattices, WlsExact,
                                             ::testing::Values(Weight::One, Weight::Quadratic, Weight::Lsmps, Weight::Mps),
                                             ::testing::Values(false, true)));
 
+// The first-order gradient (used at the free surface and where the second-order fit is refused)
+// is exact on linear fields, also one-sided at the lattice's edges; where the second-order fit
+// is refused, grad holds it.
+TEST_P(WlsExact, FirstOrderGradientExactOnLinears) {
+  auto [perturb, w, mirror] = GetParam();
+  Fixture s;
+  build(s, 16, 12, 0.01, perturb, w, mirror);
+  const Real* x = s.ps.real(s.ps.pos);
+  const double a = -1.7, b = 2.3;
+  int checked = 0;
+  for (int i = 0; i < s.nl.n_local(); ++i) {
+    double gx = 0, gy = 0, hx = 0, hy = 0;
+    int nv = 0;
+    for (int e = s.nl.offset[i]; e < s.nl.offset[i + 1]; ++e) {
+      if (!s.st.valid[e]) continue;
+      ++nv;
+      const double df = a * s.st.dx[2 * e] + b * s.st.dx[2 * e + 1];
+      gx += s.st.grad1[2 * e] * df;
+      gy += s.st.grad1[2 * e + 1] * df;
+      hx += s.st.grad[2 * e] * df;
+      hy += s.st.grad[2 * e + 1] * df;
+    }
+    if (nv < 3) continue;
+    ++checked;
+    EXPECT_NEAR(gx, a, 1e-9 * 5) << "particle " << i;
+    EXPECT_NEAR(gy, b, 1e-9 * 5) << "particle " << i;
+    if (s.st.fallback[i]) {
+      EXPECT_NEAR(hx, a, 1e-9 * 5) << "particle " << i;
+      EXPECT_NEAR(hy, b, 1e-9 * 5) << "particle " << i;
+    }
+  }
+  EXPECT_EQ(checked, s.nl.n_local());
+}
+
 // Observed order of the gradient (perturbed lattice) and Laplacian (regular lattice) on
 // f = sin(2x) cos(3y) over interior particles.
 static double error_at(int n, double perturb, bool laplacian) {
