@@ -44,9 +44,16 @@ struct LinearSystem::Impl {
   // entry of the pattern, its slot in the values of the diagonal block (k < nnz_diag) or of the
   // off-diagonal block (nnz_diag + k) of the assembled matrix.
   bool coo = false;
-  std::vector<PetscInt> slot;
+  std::vector<PetscInt> slot;  // -1: the entry is not in the matrix (its values so far were 0)
   PetscInt nnz_diag = 0, nnz_off = 0;
+  // The pattern, sorted once per set_pattern: its entries by row and by column within a row.
+  int p_n = 0;
+  std::int64_t p_rstart = 0;
+  std::vector<std::int64_t> p_cols;
+  std::vector<PetscInt> p_order, p_start;
+  long matrices_made = 0, entries_left_out = 0;
   void pattern_csr(int n, const std::vector<std::int64_t>& rows, const std::vector<std::int64_t>& cols);
+  void build_csr(const double* v);
   void values_csr(const double* v);
   void make_ksp();
   SolveInfo info(KSP k) const;
@@ -196,16 +203,16 @@ void LinearSystem::Impl::pattern(int n, const std::vector<std::int64_t>& rows,
     if (b) VecDestroy(&b);
     if (x) VecDestroy(&x);
     if (x0) VecDestroy(&x0);
-    CPM_PETSC(MatCreateVecs(A, &x, &b));
+    CPM_PETSC(VecCreate(pcomm, &x));
+    CPM_PETSC(VecSetSizes(x, n, PETSC_DETERMINE));
+    CPM_PETSC(VecSetType(x, VECSTANDARD));
+    CPM_PETSC(VecDuplicate(x, &b));
     CPM_PETSC(VecDuplicate(x, &x0));
     n_local = n;
     make_ksp();  // a KSP cannot change its operator's local sizes
   }
 }
 
-// The arrays of a matrix made on them (MatCreateSeqAIJWithArrays, MatCreateMPIAIJWithSplitArrays
-// do not copy): composed with the matrix, so that they live exactly as long as it does (a KSP may
-// hold the previous matrix for a while after the next pattern is made).
 namespace {
 // -log_view events of the direct assembly (PETSc's own MatSetPreallCOO / MatSetValuesCOO
 // events time the COO path).
@@ -218,10 +225,17 @@ PetscLogEvent ev_csr_pattern() {
   static const PetscLogEvent e = csr_event("CpmMatPatternCSR");
   return e;
 }
+PetscLogEvent ev_csr_matrix() {
+  static const PetscLogEvent e = csr_event("CpmMatMakeCSR");
+  return e;
+}
 PetscLogEvent ev_csr_values() {
   static const PetscLogEvent e = csr_event("CpmMatValuesCSR");
   return e;
 }
+// The arrays of a matrix made on them (MatCreateSeqAIJWithArrays, MatCreateMPIAIJWithSplitArrays
+// do not copy): composed with the matrix, so that they live exactly as long as it does (a KSP may
+// hold the previous matrix for a while after the next one is made).
 struct CsrArrays {
   std::vector<PetscInt> di, dj, oi, oj;
   std::vector<PetscScalar> da, oa;
@@ -233,38 +247,38 @@ PetscErrorCode destroy_csr_arrays(void* p) {
 }  // namespace
 
 // The pattern as CSR, split into the diagonal block (local columns) and the off-diagonal block
-// (global columns) of this rank's rows: the entries bucketed by row (a counting sort), each row's
-// columns sorted (insertion sort: rows hold a few tens of entries) and merged; the matrix is made
-// on these arrays, and every entry's slot in them is kept for values_csr. PETSc's COO set-up
-// (MatSetPreallocationCOO) sorts the whole entry list at each neighbour rebuild
-// (docs/validation.md, session 41).
+// (global columns) of this rank's rows. set_pattern sorts the entries once: bucketed by row (a
+// counting sort) and by column within each row (insertion sort: rows hold a few tens of
+// entries). The matrix itself is made at the first set_values, on arrays of its own, from the
+// entries whose value is not 0 (and every diagonal): a neighbour list holds pairs beyond r_e and
+// pairs with a surface particle, whose coefficients are 0 (40 % of the pressure system's entries
+// and 38 % of the viscous one's in the breaking 5 mm flume), and BoomerAMG's set-up and
+// V-cycles would carry them. A later set_values with a value on an entry left out makes the
+// matrix anew (collective). Every entry's slot in the value arrays is kept for values_csr.
+// PETSc's COO set-up (MatSetPreallocationCOO) sorts the whole entry list at each neighbour
+// rebuild and keeps every entry (docs/validation.md, session 41).
 void LinearSystem::Impl::pattern_csr(int n, const std::vector<std::int64_t>& rows,
                                      const std::vector<std::int64_t>& cols) {
   PetscLogEventBegin(ev_csr_pattern(), 0, 0, 0, 0);
   long long mine = n, before = 0;  // rows are numbered rank by rank
   MPI_Exscan(&mine, &before, 1, MPI_LONG_LONG, MPI_SUM, pcomm);
-  int prank = 0, psize = 1;
+  int prank = 0;
   MPI_Comm_rank(pcomm, &prank);
-  MPI_Comm_size(pcomm, &psize);
-  const std::int64_t rstart = prank == 0 ? 0 : before, rend = rstart + n;
+  const std::int64_t rstart = prank == 0 ? 0 : before;
   const size_t ne = rows.size();
-  std::vector<PetscInt> start((size_t)n + 1, 0);
+  p_start.assign((size_t)n + 1, 0);
   for (size_t k = 0; k < ne; ++k) {
     const std::int64_t r = rows[k] - rstart;
     if (r < 0 || r >= n) throw std::logic_error("LinearSystem: a pattern entry in a row of another rank");
-    ++start[(size_t)r + 1];
+    ++p_start[(size_t)r + 1];
   }
-  for (int r = 0; r < n; ++r) start[r + 1] += start[r];
-  std::vector<PetscInt> order(ne), fill(start.begin(), start.end() - 1);
-  for (size_t k = 0; k < ne; ++k) order[fill[rows[k] - rstart]++] = (PetscInt)k;
-  auto* m = new CsrArrays;
-  m->di.assign((size_t)n + 1, 0);
-  m->oi.assign((size_t)n + 1, 0);
-  m->dj.reserve(ne);
-  slot.assign(ne, 0);
+  for (int r = 0; r < n; ++r) p_start[r + 1] += p_start[r];
+  p_order.resize(ne);
+  std::vector<PetscInt> fill(p_start.begin(), p_start.end() - 1);
+  for (size_t k = 0; k < ne; ++k) p_order[fill[rows[k] - rstart]++] = (PetscInt)k;
   for (int r = 0; r < n; ++r) {
-    PetscInt* b = order.data() + start[r];
-    PetscInt* e = order.data() + start[r + 1];
+    PetscInt* b = p_order.data() + p_start[r];
+    PetscInt* e = p_order.data() + p_start[r + 1];
     for (PetscInt* q = b + 1; q < e; ++q) {  // stable insertion sort by column
       const PetscInt k = *q;
       PetscInt* t = q;
@@ -274,24 +288,60 @@ void LinearSystem::Impl::pattern_csr(int n, const std::vector<std::int64_t>& row
       }
       *t = k;
     }
-    for (PetscInt* q = b; q != e; ++q) {
+  }
+  p_n = n;
+  p_rstart = rstart;
+  p_cols = cols;
+  slot.clear();  // no matrix yet: the first set_values makes it
+  PetscLogEventEnd(ev_csr_pattern(), 0, 0, 0, 0);
+}
+
+void LinearSystem::Impl::build_csr(const double* v) {
+  PetscLogEventBegin(ev_csr_matrix(), 0, 0, 0, 0);
+  if (A) MatDestroy(&A);
+  const int n = p_n;
+  const std::int64_t rstart = p_rstart, rend = rstart + n;
+  const std::vector<std::int64_t>& cols = p_cols;
+  const size_t ne = cols.size();
+  int psize = 1;
+  MPI_Comm_size(pcomm, &psize);
+  auto* m = new CsrArrays;
+  m->di.assign((size_t)n + 1, 0);
+  m->oi.assign((size_t)n + 1, 0);
+  m->dj.reserve(ne);
+  slot.assign(ne, -1);
+  long left_out = 0;
+  for (int r = 0; r < n; ++r) {
+    const PetscInt* b = p_order.data() + p_start[r];
+    const PetscInt* e = p_order.data() + p_start[r + 1];
+    for (const PetscInt* q = b; q != e;) {
       const std::int64_t c = cols[*q];
-      const bool fresh = q == b || c != cols[*(q - 1)];
-      if (c >= rstart && c < rend) {
-        if (fresh) m->dj.push_back((PetscInt)(c - rstart));
-        slot[*q] = (PetscInt)m->dj.size() - 1;
-      } else {
-        if (fresh) m->oj.push_back((PetscInt)c);
-        slot[*q] = -(PetscInt)m->oj.size();  // off-diagonal: -(position + 1) until nnz_diag is known
+      const PetscInt* run = q;  // the entries of one (row, column): summed into one slot
+      bool used = c == rstart + r;  // every diagonal
+      for (; q != e && cols[*q] == c; ++q) used = used || v[*q] != 0;
+      if (!used) {
+        left_out += q - run;
+        continue;
       }
+      PetscInt sl;
+      if (c >= rstart && c < rend) {
+        m->dj.push_back((PetscInt)(c - rstart));
+        sl = (PetscInt)m->dj.size() - 1;
+      } else {
+        m->oj.push_back((PetscInt)c);
+        sl = -2 - ((PetscInt)m->oj.size() - 1);  // off-diagonal: -2 - position until nnz_diag is known
+      }
+      for (const PetscInt* t = run; t != q; ++t) slot[*t] = sl;
     }
     m->di[r + 1] = (PetscInt)m->dj.size();
     m->oi[r + 1] = (PetscInt)m->oj.size();
   }
   nnz_diag = (PetscInt)m->dj.size();
   nnz_off = (PetscInt)m->oj.size();
-  for (auto& s : slot)
-    if (s < 0) s = nnz_diag + (-s - 1);
+  for (auto& sl : slot)
+    if (sl <= -2) sl = nnz_diag + (-2 - sl);
+  ++matrices_made;
+  entries_left_out = left_out;
   m->da.assign(m->dj.size() + 1, 0.0);  // + 1: a valid pointer also for an empty block
   m->oa.assign(m->oj.size() + 1, 0.0);
   m->dj.push_back(0);
@@ -317,10 +367,10 @@ void LinearSystem::Impl::pattern_csr(int n, const std::vector<std::int64_t>& row
   // off-diagonal block's columns are local after assembly, numbered in ascending global order.
   bool ok = true;
   if (psize == 1) {
-    PetscScalar* v = nullptr;
-    CPM_PETSC(MatSeqAIJGetArray(A, &v));
-    ok = v == m->da.data();
-    CPM_PETSC(MatSeqAIJRestoreArray(A, &v));
+    PetscScalar* pv = nullptr;
+    CPM_PETSC(MatSeqAIJGetArray(A, &pv));
+    ok = pv == m->da.data();
+    CPM_PETSC(MatSeqAIJRestoreArray(A, &pv));
   } else {
     Mat Ad = nullptr, Ao = nullptr;
     const PetscInt* garray = nullptr;
@@ -340,7 +390,7 @@ void LinearSystem::Impl::pattern_csr(int n, const std::vector<std::int64_t>& row
     for (PetscInt u = 0; ok && u < nnz_off; ++u) ok = garray[aoj[u]] == oj_global[u];
     CPM_PETSC(MatRestoreRowIJ(Ao, 0, PETSC_FALSE, PETSC_FALSE, &nr, &aoi, &aoj, &done));
   }
-  PetscLogEventEnd(ev_csr_pattern(), 0, 0, 0, 0);
+  PetscLogEventEnd(ev_csr_matrix(), 0, 0, 0, 0);
   if (!ok) throw std::logic_error("LinearSystem: the assembled matrix does not hold the CSR pattern as given");
 }
 
@@ -348,6 +398,9 @@ void LinearSystem::Impl::pattern_csr(int n, const std::vector<std::int64_t>& row
 // order given); the matrix's state is raised so that the next KSPSolve sets up its
 // preconditioner again.
 void LinearSystem::Impl::values_csr(const double* v) {
+  bool remake = !A || slot.size() != p_cols.size();
+  for (size_t k = 0; k < slot.size() && !remake; ++k) remake = slot[k] < 0 && v[k] != 0;
+  if (any_rank(remake, pcomm)) build_csr(v);
   PetscLogEventBegin(ev_csr_values(), 0, 0, 0, 0);
   PetscBool seq = PETSC_FALSE;
   CPM_PETSC(PetscObjectTypeCompare((PetscObject)A, MATSEQAIJ, &seq));
@@ -362,6 +415,7 @@ void LinearSystem::Impl::values_csr(const double* v) {
   }
   for (size_t k = 0; k < slot.size(); ++k) {
     const PetscInt s = slot[k];
+    if (s < 0) continue;  // left out: its value is 0 (checked above)
     if (s < nnz_diag) ad[s] += v[k];
     else ao[s - nnz_diag] += v[k];
   }

@@ -1,7 +1,8 @@
 // The distributed linear system (CSR assembly on its own arrays, or PETSc's COO; GMRES +
 // BoomerAMG under -ppe_): a 1D Poisson problem with a known solution, identical at 1 and 2 ranks
 // to the solver tolerance; the CSR and COO assemblies of a scrambled pattern with duplicates and
-// off-rank columns give the same solutions, also after new values on the same pattern.
+// off-rank columns give the same solutions, also after new values on the same pattern, some of
+// them exactly 0 (entries the CSR matrix leaves out until a value lands on them).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -93,7 +94,7 @@ struct RandomSystem {
     rows.swap(r2);
     cols.swap(c2);
   }
-  // Values: off-diagonal in [-1, 1], the diagonal entries 13 + |sum| of the row's others / 2 each.
+  // Values: off-diagonal in [-1, 1], the diagonal entries (1 + the sum of |off-diagonal|) / 2 each (given twice).
   std::vector<double> values(unsigned seed) const {
     std::mt19937 gen(seed);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -101,7 +102,7 @@ struct RandomSystem {
     std::vector<double> off(n, 0.0);
     for (size_t k = 0; k < rows.size(); ++k)
       if (rows[k] != cols[k]) {
-        v[k] = u(gen);
+        v[k] = seed % 2 == 1 && k % 3 == 0 ? 0.0 : u(gen);  // odd seeds: a third of them exactly 0
         off[rows[k] - lo] += std::abs(v[k]);
       }
     for (size_t k = 0; k < rows.size(); ++k)
@@ -130,7 +131,10 @@ TEST(LinearSystem, CsrAndCooAssembleTheSameMatrix) {
   csr.set_pattern(sys.n, sys.rows, sys.cols);
   coo.set_pattern(sys.n, sys.rows, sys.cols);
   gathered.set_pattern(sys.n, sys.rows, sys.cols);
-  for (unsigned seed : {1u, 2u}) {  // new values on the same pattern
+  // New values on the same pattern: seed 1 leaves a third of the off-diagonal entries at 0 (the
+  // CSR matrix is made without them), seed 2 puts values on them (the matrix is made anew), seed 3
+  // zeros them again (kept as zeros).
+  for (unsigned seed : {1u, 2u, 3u}) {
     const std::vector<double> v = sys.values(seed), b = sys.rhs(seed);
     csr.set_values(v, b);
     coo.set_values(v, b);

@@ -47,7 +47,9 @@ class LinearSystem {
   // in gathered mode, ignored otherwise.
   void set_row_keys(const std::vector<std::int64_t>& keys);
   // Collective. n_rows_local owned rows; COO (row, col) pairs in global numbering (duplicates
-  // are summed). Rows of this rank are [row_begin, row_begin + n_rows_local).
+  // are summed). Rows of this rank are [row_begin, row_begin + n_rows_local). With the CSR
+  // assembly (the default) the matrix is made at the next set_values, without the entries whose
+  // values are all 0 (made anew when a later value lands on one).
   void set_pattern(int n_rows_local, const std::vector<std::int64_t>& rows,
                    const std::vector<std::int64_t>& cols);
   // Collective. Values in pattern order; rhs of the owned rows.
