@@ -5,6 +5,7 @@
 #include <petscksp.h>
 
 #include <algorithm>
+#include <memory>
 #include <chrono>
 #include <stdexcept>
 #include <thread>
@@ -51,7 +52,6 @@ struct LinearSystem::Impl {
   std::int64_t p_rstart = 0;
   std::vector<std::int64_t> p_cols;
   std::vector<PetscInt> p_order, p_start;
-  long matrices_made = 0, entries_left_out = 0;
   void pattern_csr(int n, const std::vector<std::int64_t>& rows, const std::vector<std::int64_t>& cols);
   void build_csr(const double* v);
   void values_csr(const double* v);
@@ -305,12 +305,12 @@ void LinearSystem::Impl::build_csr(const double* v) {
   const size_t ne = cols.size();
   int psize = 1;
   MPI_Comm_size(pcomm, &psize);
-  auto* m = new CsrArrays;
+  auto owned = std::make_unique<CsrArrays>();  // owned by the matrix once composed with it
+  CsrArrays* m = owned.get();
   m->di.assign((size_t)n + 1, 0);
   m->oi.assign((size_t)n + 1, 0);
   m->dj.reserve(ne);
   slot.assign(ne, -1);
-  long left_out = 0;
   for (int r = 0; r < n; ++r) {
     const PetscInt* b = p_order.data() + p_start[r];
     const PetscInt* e = p_order.data() + p_start[r + 1];
@@ -319,10 +319,7 @@ void LinearSystem::Impl::build_csr(const double* v) {
       const PetscInt* run = q;  // the entries of one (row, column): summed into one slot
       bool used = c == rstart + r;  // every diagonal
       for (; q != e && cols[*q] == c; ++q) used = used || v[*q] != 0;
-      if (!used) {
-        left_out += q - run;
-        continue;
-      }
+      if (!used) continue;
       PetscInt sl;
       if (c >= rstart && c < rend) {
         m->dj.push_back((PetscInt)(c - rstart));
@@ -340,24 +337,23 @@ void LinearSystem::Impl::build_csr(const double* v) {
   nnz_off = (PetscInt)m->oj.size();
   for (auto& sl : slot)
     if (sl <= -2) sl = nnz_diag + (-2 - sl);
-  ++matrices_made;
-  entries_left_out = left_out;
   m->da.assign(m->dj.size() + 1, 0.0);  // + 1: a valid pointer also for an empty block
   m->oa.assign(m->oj.size() + 1, 0.0);
   m->dj.push_back(0);
   m->oj.push_back(0);
-  const std::vector<PetscInt> oj_global(m->oj.begin(), m->oj.end() - 1);
+  std::vector<PetscInt> oj_global;  // the off-diagonal columns as given (PETSc makes them local)
   if (psize == 1) {
     if (nnz_off) throw std::logic_error("LinearSystem: a column outside the matrix");
     CPM_PETSC(MatCreateSeqAIJWithArrays(pcomm, n, n, m->di.data(), m->dj.data(), m->da.data(), &A));
   } else {
+    oj_global.assign(m->oj.begin(), m->oj.end() - 1);
     CPM_PETSC(MatCreateMPIAIJWithSplitArrays(pcomm, n, n, PETSC_DETERMINE, PETSC_DETERMINE, m->di.data(),
                                              m->dj.data(), m->da.data(), m->oi.data(), m->oj.data(),
                                              m->oa.data(), &A));
   }
   PetscContainer box = nullptr;
-  CPM_PETSC(PetscContainerCreate(pcomm == MPI_COMM_NULL ? PETSC_COMM_SELF : pcomm, &box));
-  CPM_PETSC(PetscContainerSetPointer(box, m));
+  CPM_PETSC(PetscContainerCreate(pcomm, &box));
+  CPM_PETSC(PetscContainerSetPointer(box, owned.release()));
   CPM_PETSC(PetscContainerSetUserDestroy(box, destroy_csr_arrays));
   CPM_PETSC(PetscObjectCompose((PetscObject)A, "cpm_csr_arrays", (PetscObject)box));
   CPM_PETSC(PetscContainerDestroy(&box));
