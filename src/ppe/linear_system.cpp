@@ -84,6 +84,11 @@ struct LinearSystem::Impl {
 // breakwater gave K_T 98.7 % at 1 rank and 107.0 % at 2 (gauges parting from t = 2.4 s); at
 // 1e-12 98.287 % at both (parting from t = 2.9 s), for 1.6 times the iterations and 5-13 % more
 // wall time (docs/validation.md, session 11).
+// Smoothing: one forward hybrid Gauss-Seidel sweep going down and one backward sweep going up
+// (a symmetric V-cycle, half the smoothing work of hypre's default symmetric sweeps on both
+// legs), and interpolation weights below 0.3 of a row's largest dropped (truncfactor): the
+// smoother was a third of the step's time in the breaking 5 mm flume. The fallback solver keeps
+// the symmetric sweeps and untruncated interpolation (session 42, docs/validation.md).
 std::vector<std::pair<std::string, std::string>> LinearSystem::default_options() {
   return {{"ksp_type", "gmres"},
           {"ksp_gmres_restart", "50"},
@@ -95,6 +100,9 @@ std::vector<std::pair<std::string, std::string>> LinearSystem::default_options()
           {"pc_hypre_boomeramg_coarsen_type", "HMIS"},
           {"pc_hypre_boomeramg_interp_type", "ext+i"},
           {"pc_hypre_boomeramg_P_max", "4"},
+          {"pc_hypre_boomeramg_relax_type_down", "SOR/Jacobi"},
+          {"pc_hypre_boomeramg_relax_type_up", "backward-SOR/Jacobi"},
+          {"pc_hypre_boomeramg_truncfactor", "0.3"},
           {"ksp_initial_guess_nonzero", "true"}};
 }
 
@@ -147,14 +155,21 @@ LinearSystem::LinearSystem(MPI_Comm comm, const std::string& prefix,
   // (fewer, stronger connections), under <prefix>fallback_ so that the command line can change it
   // on its own. A density-correction system of the 5 mm breakwater flume (t = 2.96 s) broke
   // GMRES down after 150 iterations with the default threshold and converged in 11 with 0.5.
+  // Its smoother and interpolation are the robust set-up from before session 42: symmetric
+  // hybrid Gauss-Seidel on both legs, no truncation.
   std::vector<std::pair<std::string, std::string>> fb = options_;
-  bool has_threshold = false;
-  for (auto& o : fb)
-    if (o.first == "pc_hypre_boomeramg_strong_threshold") {
-      o.second = "0.5";
-      has_threshold = true;
-    }
-  if (!has_threshold) fb.push_back({"pc_hypre_boomeramg_strong_threshold", "0.5"});
+  auto force = [&fb](const std::string& key, const std::string& value) {
+    for (auto& o : fb)
+      if (o.first == key) {
+        o.second = value;
+        return;
+      }
+    fb.push_back({key, value});
+  };
+  force("pc_hypre_boomeramg_strong_threshold", "0.5");
+  force("pc_hypre_boomeramg_relax_type_down", "symmetric-SOR/Jacobi");
+  force("pc_hypre_boomeramg_relax_type_up", "symmetric-SOR/Jacobi");
+  force("pc_hypre_boomeramg_truncfactor", "0");
   insert_defaults(prefix + "fallback_", fb);
   if (impl_->solver_rank) impl_->make_ksp();
 }
