@@ -69,7 +69,8 @@ class Viscosity : public Part {
       char buf[32];
       std::snprintf(buf, sizeof buf, "%g", rtol_);
       sys_ = std::make_unique<LinearSystem>(sim.comm(), "visc_", std::vector<std::pair<std::string, std::string>>{
-                                                                    {"ksp_rtol", buf}, {"ksp_atol", "1e-14"}, {"pc_type", "bjacobi"}});
+                                                                    {"ksp_rtol", buf}, {"ksp_atol", "1e-14"}, {"pc_type", "bjacobi"}},
+                                           sim.params().ppe_gather);
     }
     // Each particle's eddy viscosity of the last step (0 where the term is left out), for the
     // field output (`fields.names: eddy_viscosity`); recomputed every step, so not restored.
@@ -311,6 +312,14 @@ class Viscosity : public Part {
     rhs_.assign((size_t)n * kDim, 0.0);
     sol_.assign((size_t)n * kDim, 0.0);
     base_.assign((size_t)n * kDim, 0.0);
+    // cpm.ppe_gather: this system is gathered onto rank 0 like the PPE (its rows keyed by the
+    // particles' global ids), so that with the closure too the run is the same at every rank count
+    // (block Jacobi / ILU(0) depends on the partition).
+    const std::int64_t* gid = ps.integer(ps.gid);
+    std::vector<std::int64_t> keys((size_t)n * kDim);
+    for (int i = 0; i < n; ++i)
+      for (int a = 0; a < kDim; ++a) keys[(size_t)i * kDim + a] = kDim * gid[i] + a;
+    sys_->set_row_keys(keys);
     sys_->set_pattern(n * kDim, rows, cols);
     pattern_rebuild_ = sim.n_rebuilds();
   }

@@ -10,7 +10,8 @@ count:
 - the dam break of case_restart (tests/cases/restart_dambreak.yaml, 300 steps) at 1, 2 and 4
   ranks, and restarted at 3 ranks from the 1-rank run's first checkpoint;
 - the 10 mm breakwater flume (tests/cases/breakwater_10mm.yaml to t = 1.0 s: the paddle, the
-  mirror walls, the breakwater's fixed particles, shifting, collisions) at 1 and 2 ranks.
+  mirror walls, the breakwater's fixed particles, shifting, collisions, the mixing-length closure
+  with the wall law and the implicit viscous solve, gathered like the PPE) at 1 and 2 ranks.
 The distributed solve (the default) is printed for comparison: it differs by round-off."""
 import glob
 import os
@@ -86,7 +87,10 @@ t.check(r.returncode == 0 and "max |dx|" in r.stdout, f"compare_runs.py on the d
 
 # The breakwater flume at 10 mm to 1.0 s at 1 and 2 ranks.
 bw = variant("breakwater_10mm.yaml",
-             [("time: {end: 3.2,", "time: {end: 1.0,"), ("cpm: {max_speed: 5.0,", "cpm: {ppe_gather: true, max_speed: 5.0,")],
+             [("time: {end: 3.2,", "time: {end: 1.0,"), ("cpm: {max_speed: 5.0,", "cpm: {ppe_gather: true, max_speed: 5.0,"),
+              # the flume inputs' closure with its implicit viscous solve (gathered too)
+              ("viscosity: {nu: 1.0e-6, mixing_length: 0.004}",
+               "viscosity: {nu: 1.0e-6, mixing_length: 0.015, kappa: 0.41, free_surface: mps, implicit: true}")],
              "checkpoint: {interval: 0.5, keep: 2}\n")
 flume = {}
 for ranks in (1, 2):
