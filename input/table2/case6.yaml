@@ -20,7 +20,7 @@ parts:
     min_distance: 0.5   # [L0] push-back at the breakwater; walls use cpm.wall_min_distance 0.25 (docs/validation.md, session 20)
     blocks:
       - {name: breakwater, x: 0.0, width: 0.10, height: 0.12}
-  viscosity: {nu: 1.0e-6, mixing_length: 0.015, kappa: 0.41, free_surface: mps, implicit: true}   # Prandtl's mixing length 0.015 m (the middle of 0.07-0.09 of the 0.14-0.21 m deep lee layer), the wall law, backward Euler (docs/input.md, parts.viscosity; docs/validation.md, session 44)
+  viscosity: {nu: 1.0e-6, mixing_length: 0.015, kappa: 0.41, free_surface: mps, implicit: true, rate: vorticity}   # Prandtl's mixing length 0.015 m (the middle of 0.07-0.09 of the 0.14-0.21 m deep lee layer) of the vorticity (none in a wave that does not break), the wall law, backward Euler (docs/input.md, parts.viscosity; docs/validation.md, session 45)
   shifting: {beta: 0.01, surface_band: tangential, speed: local, strain_length: 0.07}   # beta / L0 = 2 per m; U = the particle's own speed, at least 0.07 m times its strain rate (0.07 m alone failed case 3 at the toe at 5 mm, not with cpm.surface_neighbor_fraction; docs/input.md, parts.shifting; docs/validation.md, sessions 25 and 28-30)
   collision: {distance: 0.6, restitution: 0.2, contact_time: 1.0e-3}   # [s] L0 / (5 m/s): the impulse per second does not grow as the step shrinks (docs/validation.md, session 24)
   gauges:

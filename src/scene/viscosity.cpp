@@ -14,6 +14,9 @@
 // (5 mm flume, l = 0.01 m), the largest of the whole flow. d to a structure is measured to the
 // nearest fixed particle's centre (L0/2 inside the block's face), to a wall to its plane. The fixed particles never move: their
 // positions are gathered once, onto every rank.
+// `rate: vorticity` makes either eddy viscosity of |w| (the vorticity) instead of |S|: the same in
+// a shear layer, zero in irrotational flow, where the strain-rate closure damps a wave that does
+// not break (Mayer & Madsen 2000 made the same substitution in k-omega for waves).
 // At free-surface particles (and where the second-order fit was refused) the one-sided WLS
 // Laplacian can be anti-diffusive, so by default the term is left out there (`free_surface:
 // skip`). `free_surface: mps` gives them the MPS Laplacian instead (Koshizuka & Oka 1996),
@@ -56,6 +59,9 @@ class Viscosity : public Part {
     kappa_ = cfg.get_double("kappa", 0.0, 0.0, 1.0);
     if (kappa_ > 0 && !(lm_ > 0)) cfg.fail("kappa", "needs mixing_length (the wall law limits Prandtl's length)");
     surface_mps_ = cfg.get_string("free_surface", "skip", {"skip", "mps"}) == "mps";
+    const std::string rate = cfg.get_string("rate", "strain", {"strain", "vorticity"});
+    vorticity_rate_ = rate == "vorticity";
+    if (vorticity_rate_ && !(cs_ > 0 || lm_ > 0)) cfg.fail("rate", "needs mixing_length or smagorinsky (the rate of an eddy viscosity)");
     implicit_ = cfg.get_bool("implicit", false);
     rtol_ = cfg.get_double("rtol", 1e-10, 1e-15, 1e-2);
   }
@@ -138,9 +144,13 @@ class Viscosity : public Part {
       }
       Real nu = nu_;
       if (eddy) {
-        Real ss = 0;  // 2 S:S with S = (g + g^T) / 2
+        // |S|^2 = 2 S:S with S = (g + g^T) / 2, or (`rate: vorticity`) |w|^2 = 2 W:W with
+        // W = (g - g^T) / 2, in 2-D (dv/dx - du/dy)^2. Both are |du/dy| in a shear layer; only
+        // the strain rate is non-zero in irrotational flow (a wave outside its boundary layers).
+        const Real sign = vorticity_rate_ ? -1.0 : 1.0;
+        Real ss = 0;
         for (int c = 0; c < kDim; ++c)
-          for (int d = 0; d < kDim; ++d) ss += 0.5 * (g[c][d] + g[d][c]) * (g[c][d] + g[d][c]);
+          for (int d = 0; d < kDim; ++d) ss += 0.5 * (g[c][d] + sign * g[d][c]) * (g[c][d] + sign * g[d][c]);
         const Real l2 = kappa_ > 0 ? wall_length2(sim, &x[(size_t)i * kDim]) : l2_flow;
         const Real nut = l2 * std::sqrt(ss);
         nut_local_max_ = std::max(nut_local_max_, nut);
@@ -190,6 +200,7 @@ class Viscosity : public Part {
       if (lm_ > 0) out.set("mixing_length", lm_);
       if (kappa_ > 0) out.set("kappa", kappa_);
       out.set("free_surface", surface_mps_ ? "mps" : "skip");
+      out.set("rate", vorticity_rate_ ? "vorticity" : "strain");
       out.set("nu_t_max", nut_run_max_);  // largest eddy viscosity of the run [m^2/s] (steps of this run)
     }
   }
@@ -248,6 +259,7 @@ class Viscosity : public Part {
   }
 
   Real kappa_ = 0;
+  bool vorticity_rate_ = false;  // nu_t from |w| instead of |S| (`rate: vorticity`)
   bool fixed_gathered_ = false;
   std::vector<Real> fixed_;
   Real box_lo_[kDim] = {}, box_hi_[kDim] = {};

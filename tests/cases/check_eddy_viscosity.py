@@ -17,7 +17,13 @@ particle with the field output's `eddy_viscosity`: the tank with a block on the 
 the same in both, so the ratio of the two fields is min(l, kappa d_i)^2 / l^2 exactly, d_i computed
 here from the written positions, walls and fixed particles: within 1e-4 at every fluid particle with
 a nonzero eddy viscosity, hundreds of them limited by the block, at 1 and 2 ranks (the fixed
-particles are gathered onto every rank)."""
+particles are gathered onto every rank).
+`rate: vorticity` (nu_t = l^2 |w|, Mayer & Madsen's remedy for a closure that makes eddies in
+irrotational strain): in the standing wave, irrotational, nu_t_max must be below 1 % of the strain
+rate's l^2 |S|; in the box vortex of case_implicit_viscosity (psi = (U/k) sin kx sin ky, w = 2 U k
+sin kx sin ky, largest at the centre particles, 2 U k cos^2(k L0 / 2)) it must be l^2 times that
+within 1 % at 1 and 2 ranks. (The strain rate's largest |S| there, at the corners, is the same
+number, so the standing wave is the case that tells the two rates apart.)"""
 import math
 import os
 import cpmtest as t
@@ -112,6 +118,29 @@ for n in (1, 2):
     t.check(len(xf) == 120 and nz.sum() > 0.9 * fluid.sum() and by_block > 300 and err < 1e-4,
             f"kappa at a block, {n} rank(s): {len(xf)} fixed particles; nu_t ratio vs min(l, kappa d)^2 / l^2 "
             f"within {err:.2e} at {int(nz.sum())} of {int(fluid.sum())} fluid particles, {by_block} limited by the block")
+# rate: vorticity. Irrotational standing wave: (almost) no eddy viscosity.
+for n, s in at_ranks("vorticity_irrotational", f"nu: 0.0, mixing_length: {ell}, rate: vorticity", 2):
+    v = s["results"]["viscosity"]
+    ref = res[("mixing_length", n)]
+    t.check(v.get("rate") == "vorticity" and v["nu_t_max"] < 0.01 * ref,
+            f"rate vorticity, standing wave, {n} rank(s): nu_t_max {v['nu_t_max']:.3e} m^2/s, "
+            f"{100 * v['nu_t_max'] / ref:.3f} % of the strain rate's {ref:.5e} (< 1 %)")
+# The box vortex: nu_t_max = l^2 |w|max.
+box = open(os.path.join(t.ROOT, "tests", "cases", "box_vortex.yaml")).read()
+U, kb, Lb, lv = 0.05, math.pi / 0.2, 0.005, 0.01
+wmax = 2 * U * kb * math.cos(kb * Lb / 2) ** 2
+t.check("viscosity: {nu: 1.0e-3}" in box, "box vortex input has viscosity: {nu: 1.0e-3}")
+box = box.replace("viscosity: {nu: 1.0e-3}", f"viscosity: {{nu: 1.0e-3, mixing_length: {lv}, rate: vorticity}}")
+for n in (1, 2):
+    path = os.path.join(a.work, "box_vorticity.yaml")
+    open(path, "w").write(box)
+    out = os.path.join(a.work, f"box_vorticity_np{n}")
+    t.run(a, path, n, out, ["--max-steps", "2"])
+    nut = t.summary(out)["results"]["viscosity"]["nu_t_max"]
+    ref = lv * lv * wmax
+    t.check(abs(nut / ref - 1) < 0.01, f"rate vorticity, box vortex, {n} rank(s): nu_t_max {nut:.5e} m^2/s vs "
+            f"l^2 |w|max = {ref:.5e} ({100 * (nut / ref - 1):+.3f} %)")
+rejected("rate_alone", "nu: 1.0e-6, rate: vorticity", "rate")
 # the field without a closure: a one-line input error naming the key
 rejected("field_no_closure", "nu: 1.0e-6", "eddy_viscosity", src + "fields: {interval: 0.1, names: [eddy_viscosity]}\n")
 rejected("both", "nu: 0.0, mixing_length: 0.01, smagorinsky: 0.1", "mixing_length")

@@ -5,7 +5,11 @@ sqrt(g (h + H_measured)). With the flume inputs' shifting of session 11 ({beta: 
 surface_band: tangential}) the long variant gives 0.987 / 0.959 / 0.950 H at 10 / 20 / 40 h,
 0.96 % lost and celerity -1.84 / -1.41 %; with the old {beta: 0.02} 0.928 / 0.876 / 0.826 H
 (5.7 %) and -2.05 % failed. With `speed: local` (the flume inputs since session 25): long variant
-(1 rank) 0.988 / 0.964 / 0.942 H, 2.27 % lost, -1.92 / -1.35 %; fast 0.978 / 0.946 H, -1.76 %."""
+(1 rank) 0.988 / 0.964 / 0.942 H, 2.27 % lost, -1.92 / -1.35 %; fast 0.978 / 0.946 H, -1.76 %.
+With the mixing-length closure of the strain rate (l = 0.015 m, session 44) the fast variant failed
+at 20 h (0.964 / 0.928 H, -1.65 %; long: 0.972 / 0.942 / 0.918 H, 2.58 % lost): the closure damped
+a wave that does not break. Of the vorticity (`rate: vorticity`, the flume inputs since session
+45): fast 0.977 / 0.945 H, the same as without a closure."""
 import math
 import os
 import sys

@@ -90,7 +90,7 @@ bw = variant("breakwater_10mm.yaml",
              [("time: {end: 3.2,", "time: {end: 1.0,"), ("cpm: {max_speed: 5.0,", "cpm: {ppe_gather: true, max_speed: 5.0,"),
               # the flume inputs' closure with its implicit viscous solve (gathered too)
               ("viscosity: {nu: 1.0e-6, mixing_length: 0.004}",
-               "viscosity: {nu: 1.0e-6, mixing_length: 0.015, kappa: 0.41, free_surface: mps, implicit: true}")],
+               "viscosity: {nu: 1.0e-6, mixing_length: 0.015, kappa: 0.41, free_surface: mps, implicit: true, rate: vorticity}")],
              "checkpoint: {interval: 0.5, keep: 2}\n")
 flume = {}
 for ranks in (1, 2):

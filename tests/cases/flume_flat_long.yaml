@@ -14,7 +14,7 @@ time: {end: 4.75, courant: 0.25, dt_max: 1.0e-3}
 cpm: {max_speed: 5.0, wall_min_distance: 0.25, density_relaxation_time: 0.02, ppe_diagonal_shift: 1.0e-6}
 parts:
   wavemaker: {wall: paddle, depth: 0.14, height: 0.07}
-  viscosity: {nu: 1.0e-6, mixing_length: 0.015, kappa: 0.41, free_surface: mps, implicit: true}   # Prandtl's mixing length 0.015 m (the middle of 0.07-0.09 of the 0.14-0.21 m deep lee layer), the wall law, backward Euler (docs/input.md, parts.viscosity; docs/validation.md, session 44)
+  viscosity: {nu: 1.0e-6, mixing_length: 0.015, kappa: 0.41, free_surface: mps, implicit: true, rate: vorticity}   # Prandtl's mixing length 0.015 m (the middle of 0.07-0.09 of the 0.14-0.21 m deep lee layer) of the vorticity (none in a wave that does not break), the wall law, backward Euler (docs/input.md, parts.viscosity; docs/validation.md, session 45)
   shifting: {beta: 0.01, surface_band: tangential, speed: local}   # beta / L0 = 2 per m; U = the particle's own speed (docs/input.md, parts.shifting; docs/validation.md, session 25)
   collision: {distance: 0.6, restitution: 0.2}
   gauges:
