@@ -4,7 +4,7 @@ cpm_case(case_inputs_smoke cases/check_inputs_smoke.py)
 cpm_case(case_hydrostatic cases/check_hydrostatic.py)
 cpm_case(case_dambreak cases/check_dambreak.py)
 cpm_case(case_flume_flat cases/check_flume_flat.py)
-# The long flat flume (40 h, ~27 min at 2 ranks with the closure), the coarse breakwater case at 1 and 2 ranks
+# The long flat flume (40 h, ~9 min at 2 ranks), the coarse breakwater case at 1 and 2 ranks
 # to 5 s with cpm.ppe_gather (~70 min; the two runs must be equal to the last bit) and
 # case_rank_independence (below) are slow tests (CPM_SLOW=1 scripts/run_tests.sh); the
 # breakwater's K_T at 2.5 mm with the flume inputs' closure (session 45) is not yet measured from

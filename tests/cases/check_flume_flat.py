@@ -9,7 +9,8 @@ surface_band: tangential}) the long variant gives 0.987 / 0.959 / 0.950 H at 10 
 With the mixing-length closure of the strain rate (l = 0.015 m, session 44) the fast variant failed
 at 20 h (0.964 / 0.928 H, -1.65 %; long: 0.972 / 0.942 / 0.918 H, 2.58 % lost): the closure damped
 a wave that does not break. Of the vorticity (`rate: vorticity`, the flume inputs since session
-45): fast 0.977 / 0.945 H, the same as without a closure."""
+45): fast 0.977 / 0.945 H, -1.78 %, the same as without a closure; long (2 ranks, 537 s)
+0.987 / 0.964 / 0.951 H, 1.31 % lost, -1.91 / -1.34 %."""
 import math
 import os
 import sys
