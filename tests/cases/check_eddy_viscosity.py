@@ -131,9 +131,9 @@ U, kb, Lb, lv = 0.05, math.pi / 0.2, 0.005, 0.01
 wmax = 2 * U * kb * math.cos(kb * Lb / 2) ** 2
 t.check("viscosity: {nu: 1.0e-3}" in box, "box vortex input has viscosity: {nu: 1.0e-3}")
 box = box.replace("viscosity: {nu: 1.0e-3}", f"viscosity: {{nu: 1.0e-3, mixing_length: {lv}, rate: vorticity}}")
+path = os.path.join(a.work, "box_vorticity.yaml")
+open(path, "w").write(box)
 for n in (1, 2):
-    path = os.path.join(a.work, "box_vorticity.yaml")
-    open(path, "w").write(box)
     out = os.path.join(a.work, f"box_vorticity_np{n}")
     t.run(a, path, n, out, ["--max-steps", "2"])
     nut = t.summary(out)["results"]["viscosity"]["nu_t_max"]
