@@ -13,7 +13,7 @@ walls:
   - {name: end, point: [4.0, 0.0], normal: [-1.0, 0.0]}
 physics: {density: 1000.0, gravity: [0.0, -9.81]}
 time: {end: 5.0, dt: 5.0e-4, retries: 2}
-cpm: {max_speed: 5.0, wall_min_distance: 0.25, density_relaxation_time: 0.02, ppe_diagonal_shift: 1.0e-6}
+cpm: {max_speed: 5.0, wall_min_distance: 0.25, density_relaxation_time: 0.02, ppe_diagonal_shift: 1.0e-6, surface_neighbor_fraction: 0.5}   # the last: a particle inside a sheet of surface particles gets p = 0 (docs/input.md, cpm); as the coarse twin and input/table2/ since session 46
 parts:
   wavemaker: {wall: paddle, depth: 0.14, height: 0.07, start_time: 0.0}
   structures:
@@ -21,7 +21,7 @@ parts:
     blocks:
       - {name: breakwater, x: 0.0, width: 0.02, height: 0.10}
   viscosity: {nu: 1.0e-6, mixing_length: 0.015, kappa: 0.41, free_surface: mps, implicit: true, rate: vorticity}   # Prandtl's mixing length 0.015 m (the middle of 0.07-0.09 of the 0.14-0.21 m deep lee layer) of the vorticity (none in a wave that does not break), the wall law, backward Euler (docs/input.md, parts.viscosity; docs/validation.md, session 45)
-  shifting: {beta: 0.005, surface_band: tangential, speed: local}   # beta / L0 = 2 per m; U = the particle's own speed (docs/input.md, parts.shifting; docs/validation.md, session 25)
+  shifting: {beta: 0.005, surface_band: tangential, speed: local, strain_length: 0.07}   # beta / L0 = 2 per m; U = the particle's own speed, at least 0.07 m times its strain rate, as the coarse twin and input/table2/ since session 46 (docs/input.md, parts.shifting; docs/validation.md, sessions 25, 28-30)
   collision: {distance: 0.6, restitution: 0.2, contact_time: 5.0e-4}   # [s] L0 / (5 m/s), the step here: as before session 24 except on steps redone at dt/2 (docs/validation.md, session 24)
   gauges:
     still_water_level: 0.14

@@ -1,8 +1,9 @@
 # Ren, Luo & Lin (2019) solitary wave over a submerged breakwater: the coarse twin of
 # input/solitary.yaml (L0 = 0.005 m instead of 0.0025 m, Courant-limited step) for quick looks.
 # Since session 34 it also sets cpm.surface_neighbor_fraction 0.5 and shifting.strain_length 0.07 m,
-# as input/table2/ does; input/solitary.yaml keeps the session-25 settings its 2.5 mm figures were
-# measured with until it is rerun (docs/validation.md, session 34).
+# as input/table2/ does; input/solitary.yaml does too since session 46 (docs/validation.md,
+# sessions 34 and 46), so the two differ only in L0, the keys that follow it (shifting.beta,
+# collision.contact_time) and the step (the paper's fixed 5e-4 s there).
 # Coordinates as in the paper: x = 0 at the breakwater's seaward face, paddle home at x = -2.5 m,
 # end wall at x = 4.0 m (flume length 6.5 m); y = 0 on the bed.
 scene: solitary wave over a submerged breakwater (coarse)

@@ -92,6 +92,23 @@ if os.path.exists(ours) and os.path.exists(case_used):
     z["cpm"]["arc_radius"] = 0.9
     t.check(differing_keys(z, y) == ["cpm.arc_radius"], "a changed cpm.arc_radius is reported")
 
+# The coarse twin: input/solitary_coarse.yaml is the paper's case (input/solitary.yaml) at twice
+# L0, so a difference between the two is one of resolution (issue 5, K_T and K_R between the two
+# finest spacings). Their used_config.yaml may differ only in the spacing, the keys that follow
+# it, the step (the paper's fixed 5e-4 s against the Courant limit) and the log's interval.
+TWIN_KEYS = {"scene", "particles.spacing", "parts.shifting.beta", "parts.collision.contact_time",
+             "time.dt", "time.courant", "time.dt_max", "output.log_interval"}
+fine, coarse = (os.path.join(a.work, n, "used_config.yaml") for n in ("solitary", "solitary_coarse"))
+t.check(os.path.exists(fine) and os.path.exists(coarse), "used_config.yaml of input/solitary.yaml and its coarse twin")
+if os.path.exists(fine) and os.path.exists(coarse):
+    x, y = comparable(fine), comparable(coarse)
+    extra = [k for k in differing_keys(x, y) if k not in TWIN_KEYS]
+    t.check(not extra, f"input/solitary.yaml and input/solitary_coarse.yaml differ only in L0, the keys "
+            f"that follow it and the step (other keys that differ: {', '.join(extra) or 'none'})")
+    z = copy.deepcopy(x)
+    z["parts"]["shifting"]["strain_length"] = 0.15
+    t.check("parts.shifting.strain_length" in differing_keys(z, y), "a changed shifting.strain_length is reported")
+
 # The documentation check can fail: a key taken out of its section's rows is reported.
 sample = [p for paths in configs for p in paths if p.startswith("cpm.")]
 if sample:
