@@ -105,6 +105,12 @@ if os.path.exists(fine) and os.path.exists(coarse):
     extra = [k for k in differing_keys(x, y) if k not in TWIN_KEYS]
     t.check(not extra, f"input/solitary.yaml and input/solitary_coarse.yaml differ only in L0, the keys "
             f"that follow it and the step (other keys that differ: {', '.join(extra) or 'none'})")
+    # The keys that follow L0 follow it in proportion (beta / L0 and contact_time / L0 fixed).
+    ratio = x["particles"]["spacing"] / y["particles"]["spacing"]
+    off = [k for k, v in (("shifting.beta", x["parts"]["shifting"]["beta"] / y["parts"]["shifting"]["beta"]),
+                          ("collision.contact_time", x["parts"]["collision"]["contact_time"] /
+                           y["parts"]["collision"]["contact_time"])) if abs(v / ratio - 1) > 1e-9]
+    t.check(not off, f"the twin's keys that follow L0 scale with it (L0 ratio {ratio:g}; off: {', '.join(off) or 'none'})")
     z = copy.deepcopy(x)
     z["parts"]["shifting"]["strain_length"] = 0.15
     t.check("parts.shifting.strain_length" in differing_keys(z, y), "a changed shifting.strain_length is reported")
