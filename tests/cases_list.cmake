@@ -6,9 +6,9 @@ cpm_case(case_dambreak cases/check_dambreak.py)
 cpm_case(case_flume_flat cases/check_flume_flat.py)
 # The long flat flume (40 h, ~9 min at 2 ranks), the coarse breakwater case at 1 and 2 ranks
 # to 5 s with cpm.ppe_gather (~70 min; the two runs must be equal to the last bit) and
-# case_rank_independence (below) are slow tests (CPM_SLOW=1 scripts/run_tests.sh); the
-# breakwater's K_T at 2.5 mm with the flume inputs' closure (session 45) is not yet measured from
-# t = 0 (docs/validation.md, Wave flume, session 45).
+# case_rank_independence (below) are slow tests (CPM_SLOW=1 scripts/run_tests.sh). The paper's
+# 2.5 mm case (input/solitary.yaml, ~1.5 h at 2 ranks) is a benchmark run, not a test: K_T 97.4 %,
+# K_R 18.2 % on the committed inputs (docs/validation.md, Wave flume, session 46).
 cpm_case(case_flume_flat_long cases/check_flume_flat.py --variant long)
 set_tests_properties(case_flume_flat_long PROPERTIES LABELS "case;slow")
 cpm_case(case_solitary_coarse cases/check_solitary_coarse.py)
