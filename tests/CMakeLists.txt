@@ -60,6 +60,8 @@ cpm_unit(test_surface_gauge)
 cpm_mpi_test(test_surface_gauge 1 2 4)
 cpm_unit(test_collision)
 cpm_mpi_test(test_collision 1)
+cpm_unit(test_k_epsilon)
+cpm_mpi_test(test_k_epsilon 1)
 
 # Post-processing scripts checked on synthetic outputs whose answer is known.
 foreach(script gauge_crests surface_roughness disorder_map breakwater_study sweep)

@@ -45,6 +45,8 @@ set_tests_properties(case_rank_independence PROPERTIES LABELS "case;slow")
 cpm_case(case_stability cases/check_stability.py)
 cpm_case(case_eddy_viscosity cases/check_eddy_viscosity.py)
 cpm_case(case_implicit_viscosity cases/check_implicit_viscosity.py)
+# parts.viscosity.k_epsilon: decaying turbulence in still water against its closed form, 1 and 2 ranks.
+cpm_case(case_k_epsilon cases/check_k_epsilon.py)
 cpm_case(case_density_relaxation cases/check_density_relaxation.py)
 # parts.shifting.strain_length (the strain-rate floor of the local speed scale): exact where it
 # does not act, the predicted shift at stagnation points, the same at 1 and 2 ranks.

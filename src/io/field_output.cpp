@@ -3,6 +3,7 @@
 // collection of Polyvertex grids that ParaView opens as a time series. Vectors are stored with
 // three components (z = 0) as ParaView expects.
 #include <algorithm>
+#include <map>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -19,8 +20,9 @@ namespace cpm {
 namespace {
 const std::vector<std::string> kFieldNames = {"position", "velocity", "pressure", "vorticity",
                                               "free_surface", "kind", "global_id", "rank"};
-// Written only where a part stores it: the eddy viscosity of parts.viscosity's closures.
-const char* const kEddy = "eddy_viscosity";
+// Written only where a part stores them: the eddy viscosity of parts.viscosity's closures, and
+// the k-epsilon closure's k [m^2/s^2] and eps [m^2/s^3].
+const std::vector<std::string> kPartFields = {"eddy_viscosity", "tke", "dissipation"};
 }
 
 class FieldOutput : public Part {
@@ -28,7 +30,7 @@ class FieldOutput : public Part {
   FieldOutput(Config& cfg, const std::string& dir) : dir_(dir) {
     interval_ = cfg.require_double("interval", 1e-9, 1e9);
     std::vector<std::string> allowed = kFieldNames;
-    allowed.push_back(kEddy);
+    allowed.insert(allowed.end(), kPartFields.begin(), kPartFields.end());
     names_defaulted_ = !cfg.has("names");
     names_ = cfg.get_string_list("names", kFieldNames, allowed);
     file_ = cfg.file();
@@ -42,11 +44,15 @@ class FieldOutput : public Part {
     phase_ = register_phase("output");
     MPI_Comm_rank(sim.comm(), &rank_);
     // The parts' set-up has run (field output is added after them): their fields exist now.
-    h_eddy_ = sim.particles().find_real(kEddy);
-    const bool want_eddy = std::find(names_.begin(), names_.end(), kEddy) != names_.end();
-    if (want_eddy && h_eddy_ < 0)
-      throw InputError(file_, key_, "'eddy_viscosity' needs an eddy-viscosity closure (parts.viscosity.mixing_length or smagorinsky)");
-    if (names_defaulted_ && h_eddy_ >= 0) names_.push_back(kEddy);
+    for (auto& name : kPartFields) {
+      h_part_[name] = sim.particles().find_real(name);
+      const bool want = std::find(names_.begin(), names_.end(), name) != names_.end();
+      if (want && h_part_[name] < 0)
+        throw InputError(file_, key_, "'" + name + "' needs " +
+                                          (name == "eddy_viscosity" ? "an eddy-viscosity closure (parts.viscosity.mixing_length, smagorinsky or k_epsilon)"
+                                                                    : "the k-epsilon closure (parts.viscosity.k_epsilon)"));
+      if (names_defaulted_ && h_part_[name] >= 0) names_.push_back(name);
+    }
     if (rank_ == 0) std::filesystem::create_directories(dir_ + "/fields");
     MPI_Barrier(sim.comm());
     return kPostStep;  // the initial state is written by the post-step call after set-up
@@ -78,7 +84,7 @@ class FieldOutput : public Part {
   std::vector<std::string> names_;
   bool names_defaulted_ = false;
   std::string file_, key_;
-  ParticleStore::Handle h_eddy_ = -1;
+  std::map<std::string, ParticleStore::Handle> h_part_;
   std::vector<double> times_;
   long n_global_ = 0;
   bool topology_written_ = false;
@@ -111,7 +117,7 @@ class FieldOutput : public Part {
       if (name == "pressure") f.write("pressure", ps.real(sim.h_pressure), n, 1);
       if (name == "free_surface") f.write("free_surface", ps.integer(sim.h_surface), n);
       if (name == "kind") f.write("kind", ps.integer(ps.kind), n);
-      if (name == kEddy) f.write(kEddy, ps.real(h_eddy_), n, 1);
+      if (h_part_.count(name)) f.write(name, ps.real(h_part_[name]), n, 1);
       if (name == "global_id") f.write("global_id", ps.integer(ps.gid), n);
       if (name == "rank") {
         std::vector<std::int64_t> r(n, rank_);

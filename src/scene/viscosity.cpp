@@ -3,7 +3,9 @@
 // `parts: viscosity`; inviscid scenes have no phase, field or halo traffic of it.
 // Optional eddy viscosity (`smagorinsky: C_s`, the sub-particle-scale model of particle LES,
 // Gotoh et al. 2001, Shao & Gotoh 2005): nu_t,i = (C_s L0)^2 |S_i|, |S| = sqrt(2 S:S) from the
-// WLS velocity gradient, and the term is (nu + nu_t,i) lap v_i (the gradient of nu_t is left out).
+// WLS velocity gradient, and the term is (nu + nu_t,i) lap v_i (the gradient of nu_t is left out:
+// adding the rest of div(2 nu_t S), 2 S grad nu_t, explicitly raised the 5 mm flume's K_T from 94.0
+// to 99.4 % and made the seaward toe's corner fail three steps, docs/validation.md, session 48).
 // Or Prandtl's mixing length (`mixing_length: l` [m]): nu_t,i = l^2 |S_i|, a length of the flow
 // rather than of the particles, so the model does not fade as L0 is refined. With `kappa: K`
 // the length is Prandtl's wall law near solid boundaries, l_i = min(l, K d_i) (Escudier's
@@ -17,6 +19,8 @@
 // `rate: vorticity` makes either eddy viscosity of |w| (the vorticity) instead of |S|: the same in
 // a shear layer, zero in irrotational flow, where the strain-rate closure damps a wave that does
 // not break (Mayer & Madsen 2000 made the same substitution in k-omega for waves).
+// Or the standard k-epsilon model (`k_epsilon: {k_init, nut_init}`, include/cpm/scene/k_epsilon.hpp):
+// nu_t,i = C_mu k_i T_i from two transported fields, with standard constants only.
 // At free-surface particles (and where the second-order fit was refused) the one-sided WLS
 // Laplacian can be anti-diffusive, so by default the term is left out there (`free_surface:
 // skip`). `free_surface: mps` gives them the MPS Laplacian instead (Koshizuka & Oka 1996),
@@ -44,6 +48,7 @@
 #include "cpm/core/log.hpp"
 #include "cpm/core/timer.hpp"
 #include "cpm/operators/particle_ops.hpp"
+#include "cpm/scene/k_epsilon.hpp"
 #include "cpm/scene/parts.hpp"
 #include "cpm/stepper/simulation.hpp"
 
@@ -62,6 +67,12 @@ class Viscosity : public Part {
     const std::string rate = cfg.get_string("rate", "strain", {"strain", "vorticity"});
     vorticity_rate_ = rate == "vorticity";
     if (vorticity_rate_ && !(cs_ > 0 || lm_ > 0)) cfg.fail("rate", "needs mixing_length or smagorinsky (the rate of an eddy viscosity)");
+    if (cfg.has("k_epsilon")) {
+      if (cs_ > 0 || lm_ > 0) cfg.fail("k_epsilon", "give one eddy viscosity: smagorinsky, mixing_length or k_epsilon");
+      if (cfg.has("rate")) cfg.fail("rate", "not with k_epsilon (its production is nu_t |S| |w| already)");
+      Config kc = cfg.child("k_epsilon");
+      ke_ = std::make_unique<KEpsilon>(kc);
+    }
     implicit_ = cfg.get_bool("implicit", false);
     rtol_ = cfg.get_double("rtol", 1e-10, 1e-15, 1e-2);
   }
@@ -80,7 +91,9 @@ class Viscosity : public Part {
     }
     // Each particle's eddy viscosity of the last step (0 where the term is left out), for the
     // field output (`fields.names: eddy_viscosity`); recomputed every step, so not restored.
-    if (cs_ > 0 || lm_ > 0) h_nut_ = sim.particles().add_real("eddy_viscosity", 1, false);
+    // With k_epsilon the ghosts' eddy viscosity enters the diffusion of k and eps (halo).
+    if (cs_ > 0 || lm_ > 0 || ke_) h_nut_ = sim.particles().add_real("eddy_viscosity", 1, (bool)ke_);
+    if (ke_) ke_->setup(sim);
     const Real L0 = sim.params().L0, re = sim.params().re;
     mps_coef_ = 2.0 * kDim / lattice_moment(L0, re, 2);  // 2 d / (lambda n0), lambda n0 = sum r^2 w
     return kForce | kTimeStep;
@@ -100,7 +113,8 @@ class Viscosity : public Part {
     const std::int64_t* surf = ps.integer(sim.h_surface);
     Real img[kDim];
     const Real l2_flow = lm_ > 0 ? lm_ * lm_ : cs_ * cs_ * sim.params().L0 * sim.params().L0;
-    const bool eddy = l2_flow > 0;
+    const bool eddy = l2_flow > 0 || ke_;
+    if (ke_) ke_->begin_step(sim);
     if (kappa_ > 0 && !fixed_gathered_) gather_fixed(sim);
     const Real* x = ps.real(ps.pos);
     nut_local_max_ = 0;
@@ -147,12 +161,19 @@ class Viscosity : public Part {
         // |S|^2 = 2 S:S with S = (g + g^T) / 2, or (`rate: vorticity`) |w|^2 = 2 W:W with
         // W = (g - g^T) / 2, in 2-D (dv/dx - du/dy)^2. Both are |du/dy| in a shear layer; only
         // the strain rate is non-zero in irrotational flow (a wave outside its boundary layers).
-        const Real sign = vorticity_rate_ ? -1.0 : 1.0;
-        Real ss = 0;
+        Real ss = 0, ww = 0;
         for (int c = 0; c < kDim; ++c)
-          for (int d = 0; d < kDim; ++d) ss += 0.5 * (g[c][d] + sign * g[d][c]) * (g[c][d] + sign * g[d][c]);
-        const Real l2 = kappa_ > 0 ? wall_length2(sim, &x[(size_t)i * kDim]) : l2_flow;
-        const Real nut = l2 * std::sqrt(ss);
+          for (int d = 0; d < kDim; ++d) {
+            ss += 0.5 * (g[c][d] + g[d][c]) * (g[c][d] + g[d][c]);
+            ww += 0.5 * (g[c][d] - g[d][c]) * (g[c][d] - g[d][c]);
+          }
+        Real nut;
+        if (ke_) {
+          nut = ke_->nut(i, std::sqrt(ss), std::sqrt(ww));
+        } else {
+          const Real l2 = kappa_ > 0 ? wall_length2(sim, &x[(size_t)i * kDim]) : l2_flow;
+          nut = l2 * std::sqrt(vorticity_rate_ ? ww : ss);
+        }
         nut_local_max_ = std::max(nut_local_max_, nut);
         nut_field[i] = nut;
         nu += nut;
@@ -165,12 +186,14 @@ class Viscosity : public Part {
       for (int d = 0; d < kDim; ++d) acc[(size_t)i * kDim + d] += nu * lap[d];
     }
     if (implicit_) solve_implicit(sim, acc);
+    // k and eps to the step's end, with this step's nu_t and production.
+    if (ke_) ke_->advance(sim, sim.dt(), nu_, h_nut_, st_, mps_coef_);
   }
   // Explicit viscous limit dt <= L0^2 / (4 (nu + nu_t,max)), nu_t,max of the last step's force
   // (0 before the first one); said once when it binds. Collective with the eddy viscosity.
   Real max_dt(Simulation& sim) override {
     Real nut = 0;
-    if (cs_ > 0 || lm_ > 0) {
+    if (cs_ > 0 || lm_ > 0 || ke_) {
       MPI_Allreduce(&nut_local_max_, &nut, 1, MPI_DOUBLE, MPI_MAX, sim.comm());
       nut_run_max_ = std::max(nut_run_max_, nut);
     }
@@ -187,13 +210,18 @@ class Viscosity : public Part {
     }
     return lim;
   }
-  void finish(Simulation&, Json& out) override {
+  void finish(Simulation& sim, Json& out) override {
     out.set("nu", nu_);
     out.set("implicit", implicit_);
     if (implicit_) {
       out.set("explicit_limit_min", explicit_limit_min_);  // smallest L0^2/(4 (nu + nu_t)) of the run [s]
       out.set("solves", solves_);
       out.set("iterations_mean", solves_ > 0 ? (double)iterations_ / solves_ : 0.0);
+    }
+    if (ke_) {
+      out.set("free_surface", surface_mps_ ? "mps" : "skip");
+      out.set("nu_t_max", nut_run_max_);
+      ke_->finish(sim, out);
     }
     if (cs_ > 0 || lm_ > 0) {
       if (cs_ > 0) out.set("smagorinsky", cs_);
@@ -269,6 +297,7 @@ class Viscosity : public Part {
   ParticleStore::Handle h_nut_ = -1;
   Real rtol_ = 1e-10, explicit_limit_min_ = std::numeric_limits<Real>::infinity();
   std::unique_ptr<LinearSystem> sys_;
+  std::unique_ptr<KEpsilon> ke_;  // the k-epsilon closure (`k_epsilon:`), or none
   long pattern_rebuild_ = -1, solves_ = 0, iterations_ = 0;
   std::vector<Real> nu_i_, values_, rhs_, sol_, base_;  // base: v^k + dt a before the solve
   std::vector<char> use_mps_;
