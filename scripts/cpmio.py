@@ -26,10 +26,11 @@ def mpi_env():
     return e
 
 
-def study_args(parser, names, root, out):
-    """The options both study scripts share: --cases (checked against `names`), --out, --cpm,
-    --mpiexec. Returns a function that parses and returns (args, the chosen case names)."""
-    parser.add_argument("--cases", default=",".join(names), help="comma-separated: " + ", ".join(names))
+def study_args(parser, names, root, out, default=None):
+    """The options both study scripts share: --cases (checked against `names`; `default`, or all
+    of them, when not given), --out, --cpm, --mpiexec. Returns a function that parses and returns
+    (args, the chosen case names)."""
+    parser.add_argument("--cases", default=",".join(default or names), help="comma-separated: " + ", ".join(names))
     parser.add_argument("--out", default=os.path.join(root, "results", out))
     parser.add_argument("--cpm", default=os.path.join(root, "build", "cpm"))
     parser.add_argument("--mpiexec", default="mpiexec")

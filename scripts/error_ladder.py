@@ -8,14 +8,16 @@ halves L0) and rank counts, and writes
 
 Cases (inputs under input/ladder/ and input/): hydrostatic (perturbed tank), dambreak (Martin &
 Moyce), standing_wave (closed tank, linear theory), solitary (Grimshaw's wave in a flat flume),
-breakwater (Ren et al. 2019, K_T and K_R). A run whose summary.json is already there with the
+breakwater (Ren et al. 2019, K_T and K_R), breakwater_short (the same block in a short flume with
+Grimshaw's wave put in, K_T down to 1.25 mm; not in the default set). A run whose summary.json is already there with the
 same input and the same cpm binary (sha256) is not run again (--force to redo), so a study can
 be resumed or extended; the rows of the cases not run this time are kept from OUT/ladder.csv (so
 `--cases breakwater` redoes that case and leaves the others' rows as they were).
 
-  scripts/error_ladder.py                       # every case, default ladders
+  scripts/error_ladder.py                       # every case but breakwater_short, default ladders
   scripts/error_ladder.py --cases dambreak --levels 4 --ranks 1,2
   scripts/error_ladder.py --quick               # the small ladders of the ctest (minutes)
+  scripts/error_ladder.py --cases breakwater_short --out OUT   # 5 / 2.5 / 1.25 mm, about 2 h
 
 The run and measure code uses the Python standard library only (the ctest imports it);
 matplotlib is needed for the PNG alone.
@@ -113,6 +115,7 @@ class Case:
     dt_keys = ("dt", "dt_max")  # scaled with L0 (the step follows the spacing)
     l0_keys = ()       # further keys scaled with L0: FLUME_L0_KEYS for the breakwater inputs
     expect = {}        # measure -> the least observed order the method should give (ctest)
+    timeout = None     # [s] per run, instead of the ladder's
 
     def text(self, L0):
         src = open(os.path.join(ROOT, self.yaml)).read()
@@ -262,6 +265,7 @@ class Breakwater(Case):
     dt_keys = ()  # adaptive (Courant 0.25, dt_max 1e-3)
     l0_keys = FLUME_L0_KEYS
     KT, KR = 0.926, 0.177
+    cross_keys = ("K_T", "K_R")  # measures compared with the next finer level
 
     def measure(self, out, s, L0):
         r = s["results"]["gauges"]
@@ -276,12 +280,35 @@ class Breakwater(Case):
             for (L_f, d_f), (L_c, d_c) in zip(mine, mine[1:]):
                 f = json.load(open(os.path.join(d_f, "summary.json")))["results"]["gauges"]
                 c = json.load(open(os.path.join(d_c, "summary.json")))["results"]["gauges"]
-                res[(L_c, ranks)] = {"K_T_vs_finer": abs(c["K_T"] - f["K_T"]) / f["K_T"],
-                                     "K_R_vs_finer": abs(c["K_R"] - f["K_R"]) / f["K_R"]}
+                res[(L_c, ranks)] = {f"{k}_vs_finer": abs(c[k] - f[k]) / f[k] for k in self.cross_keys}
         return res
 
 
-CASES = {c.name: c for c in (Hydrostatic(), DamBreak(), StandingWave(), Solitary(), Breakwater())}
+class BreakwaterShort(Breakwater):
+    """The paper's breakwater in a 2.7 m flume with Grimshaw's wave put in at x = -1.2 m
+    (input/ladder/breakwater_short.yaml, session 48): K_T down to 1.25 mm in 1.5 h of 2 cores.
+    K_T and the crests only: the run ends before K_R's window does."""
+    name = "breakwater_short"
+    yaml = "input/ladder/breakwater_short.yaml"
+    levels = [0.005, 0.0025, 0.00125]
+    quick = [0.005]
+    ranks = [2]
+    dt_keys = ("dt",)  # fixed 1e-3 s at 5 mm, following L0 (the paper's 5e-4 s at 2.5 mm)
+    l0_keys = FLUME_L0_KEYS
+    timeout = 6 * 3600
+
+    def measure(self, out, s, L0):
+        r = s["results"]["gauges"]
+        cr = r.get("crests", {})
+        return {"K_T": r.get("K_T", float("nan")),
+                "K_T_vs_paper": abs(r.get("K_T", float("nan")) - self.KT) / self.KT,
+                "E1_crest": cr.get("E1", {}).get("crest_height", float("nan")),
+                "E3_crest": cr.get("E3", {}).get("crest_height", float("nan"))}
+
+    cross_keys = ("K_T",)
+
+
+CASES = {c.name: c for c in (Hydrostatic(), DamBreak(), StandingWave(), Solitary(), Breakwater(), BreakwaterShort())}
 
 
 # ---------------------------------------------------------------------------------------------
@@ -356,7 +383,7 @@ def ladder(case_names, out_root, cpm, mpiexec, quick=False, levels=None, ranks=N
         dirs = {}
         for L0 in spacings:
             for nr in (ranks or (case.quick_ranks if quick and case.quick_ranks else case.ranks)):
-                d, s, cached = run_one(case, L0, nr, out_root, cpm, mpiexec, force, timeout)
+                d, s, cached = run_one(case, L0, nr, out_root, cpm, mpiexec, force, case.timeout or timeout)
                 row = {"case": name, "L0": L0, "ranks": nr, "particles": s["particles"], "steps": s["steps"],
                        "wall_seconds": s["wall_seconds"], "status": s["status"]}
                 if s["status"] == "completed":
@@ -487,7 +514,7 @@ def plot_ladder(rows, ords, path):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parse = study_args(p, list(CASES), ROOT, "ladder")
+    parse = study_args(p, list(CASES), ROOT, "ladder", [n for n in CASES if n != "breakwater_short"])
     p.add_argument("--quick", action="store_true", help="the small ladders of the ctest")
     p.add_argument("--levels", type=int, default=None, help="number of spacings (more halve further)")
     p.add_argument("--ranks", default=None, help="comma-separated rank counts (default: per case)")

@@ -30,6 +30,7 @@ import argparse
 import json
 import math
 import os
+import re
 import sys
 
 import numpy as np
@@ -71,13 +72,27 @@ def reflection_window(run):
     return 0.6, 1.6
 
 
+def transmission_gauges(run, crests):
+    """parts.gauges.transmission's incident and transmitted gauges from used_config.yaml (flow or
+    block style); without it the seaward-most and onshore-most gauges."""
+    path = os.path.join(run, "used_config.yaml")
+    if os.path.exists(path):
+        text = open(path).read()
+        k = text.find("transmission")
+        if k >= 0:
+            part = text[k:k + 400]
+            mi, mt = re.search(r"incident:\s*([\w.-]+)", part), re.search(r"transmitted:\s*([\w.-]+)", part)
+            if mi and mt and mi.group(1) in crests and mt.group(1) in crests:
+                return mi.group(1), mt.group(1)
+    return min(crests, key=lambda n: crests[n]["x"]), max(crests, key=lambda n: crests[n]["x"])
+
+
 def analyse(run, windows):
     g = json.load(open(os.path.join(run, "summary.json")))["results"]["gauges"]
     if "K_T" not in g:
         sys.exit(f"gauge_crests.py: {run}/summary.json has no K_T (a run with parts.gauges.transmission)")
     cols = read_csv(os.path.join(run, "gauges.csv"))
-    inc = min(g["crests"], key=lambda n: g["crests"][n]["x"])
-    tra = max(g["crests"], key=lambda n: g["crests"][n]["x"])
+    inc, tra = transmission_gauges(run, g["crests"])
     t = np.array(cols["time"]) - g["time_origin"]
     ei, et = np.array(cols[inc]), np.array(cols[tra])
     Hi, _ = peak(t, ei, -0.5, 0.5)

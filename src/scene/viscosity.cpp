@@ -5,7 +5,7 @@
 // Gotoh et al. 2001, Shao & Gotoh 2005): nu_t,i = (C_s L0)^2 |S_i|, |S| = sqrt(2 S:S) from the
 // WLS velocity gradient, and the term is (nu + nu_t,i) lap v_i (the gradient of nu_t is left out:
 // adding the rest of div(2 nu_t S), 2 S grad nu_t, explicitly raised the 5 mm flume's K_T from 94.0
-// to 99.4 % and made the seaward toe's corner fail three steps, docs/validation.md, session 48).
+// to 99.4 %, with three steps at the seaward toe redone at a smaller step; docs/validation.md, session 48).
 // Or Prandtl's mixing length (`mixing_length: l` [m]): nu_t,i = l^2 |S_i|, a length of the flow
 // rather than of the particles, so the model does not fade as L0 is refined. With `kappa: K`
 // the length is Prandtl's wall law near solid boundaries, l_i = min(l, K d_i) (Escudier's

@@ -4,7 +4,8 @@ spike of 0.10 H and 8 ms on top. The unaveraged K_T must see the spike (1.05), K
 window the broad crest (0.95, plus the spike's area over the window: 0.007), and K_R stay 0.20 at
 every window. Then three such runs whose reflected crest is 0.18, 0.20 and 0.22 H: the ensemble
 summary must give K_R mean 0.20, sample standard deviation 0.02 and range 0.18-0.22, and K_T's
-standard deviation 0. Last, --part: a run whose E3 differs from the first's by
+standard deviation 0. A fourth gauge E4 onshore of E3 must not be taken for the transmitted one
+(used_config.yaml names E3). Last, --part: a run whose E3 differs from the first's by
 1e-3 m (t - 2.5 s) after t = 2.5 s and whose E1 is the same must part at E3 at 2.6 / 3.0 / 3.5 s
 for 1e-4 / 5e-4 / 1e-3 m and never at E1."""
 import json
@@ -26,15 +27,16 @@ def s2(x):
 
 def write_run(d, kr_true, drift=0.0):
     with open(os.path.join(d, "gauges.csv"), "w") as f:
-        f.write("# synthetic\ntime,E1,E2,E3\n")
+        f.write("# synthetic\ntime,E1,E2,E3,E4\n")
         for i in range(int(4.0 / 0.0025)):
             t = i * 0.0025
             r = t - t0
             e1 = H * s2(w * r) + kr_true * H * s2(w * (r - 1.1))
             e3 = 0.95 * H * s2(w * (r - 0.7)) + 0.10 * H * math.exp(-((r - 0.7) / 0.004) ** 2)
             e3 += drift * max(0.0, t - 2.5)
-            f.write(f"{t:.6f},{e1:.7f},nan,{e3:.7f}\n")
-    crests = {"E1": {"x": -0.657}, "E2": {"x": 0.01}, "E3": {"x": 0.357}}
+            e4 = 0.5 * H * s2(w * (r - 0.9))  # onshore of the transmitted gauge: not the one K_T is of
+            f.write(f"{t:.6f},{e1:.7f},nan,{e3:.7f},{e4:.7f}\n")
+    crests = {"E1": {"x": -0.657}, "E2": {"x": 0.01}, "E3": {"x": 0.357}, "E4": {"x": 0.6}}
     json.dump({"results": {"gauges": {"crests": crests, "time_origin": t0, "K_T": 1.05}}},
               open(os.path.join(d, "summary.json"), "w"))
     open(os.path.join(d, "used_config.yaml"), "w").write(
@@ -44,6 +46,7 @@ def write_run(d, kr_true, drift=0.0):
 with tempfile.TemporaryDirectory() as d:
     write_run(d, 0.2)
     res = {wnd: (kt, kr, cl) for wnd, kt, kr, cl in gauge_crests.analyse(d, [0.0, 0.05, 0.1])}
+    pair = gauge_crests.transmission_gauges(d, {"E1": {"x": -0.657}, "E3": {"x": 0.357}, "E4": {"x": 0.6}})
     members = []
     for k, krt in enumerate((0.18, 0.20, 0.22)):
         m = os.path.join(d, f"m{k}")
@@ -56,6 +59,7 @@ with tempfile.TemporaryDirectory() as d:
     write_run(pd, 0.2, drift=1e-3)
     part = {g: (over, dmax, tmax) for g, over, dmax, tmax in gauge_crests.parting(d, pd, [1e-4, 5e-4, 1e-3])}
 
+check(pair == ("E1", "E3"), f"the gauges of K_T: {pair} (used_config.yaml's E1 and E3, not the onshore-most E4)")
 kt0 = res[0.0][0]
 check(abs(kt0 - 1.05) < 0.005, f"K_T unaveraged {kt0:.4f} (1.05: broad crest and spike)")
 kt, kr, cl = res[0.1]
@@ -68,8 +72,9 @@ for wnd, n, mt, st, lt, ht, mr, sr, lr, hr in ens:
     check(abs(mr - 0.20) < 0.003 and abs(sr - 0.02) < 0.001, f"ensemble K_R at W = {wnd} s: mean {mr:.4f} (0.20), sd {sr:.4f} (0.02)")
     check(abs(lr - 0.18) < 0.003 and abs(hr - 0.22) < 0.003, f"ensemble K_R range at W = {wnd} s: {lr:.4f}-{hr:.4f} (0.18-0.22)")
     check(st < 1e-6 and abs(lt - ht) < 1e-6, f"ensemble K_T at W = {wnd} s: sd {st:.2e} (0: the members share the transmitted crest)")
-check(set(part) == {"E1", "E3"}, f"--part compares the gauges with data: {sorted(part)} (E1, E3; E2 is all nan)")
-check(part["E1"][0] == [None, None, None] and part["E1"][1] == 0.0, f"--part E1 never parts: {part['E1']}")
+check(set(part) == {"E1", "E3", "E4"}, f"--part compares the gauges with data: {sorted(part)} (E1, E3, E4; E2 is all nan)")
+for gname in ("E1", "E4"):
+    check(part[gname][0] == [None, None, None] and part[gname][1] == 0.0, f"--part {gname} never parts: {part[gname]}")
 over = part["E3"][0]
 check(all(x is not None for x in over) and all(abs(x - e) < 0.004 for x, e in zip(over, (2.6, 3.0, 3.5))),
       f"--part E3 parts at {over} (2.6, 3.0, 3.5 s)")
