@@ -2,7 +2,7 @@
 # `breakwater_short` case (scripts/error_ladder.py): input/solitary.yaml's breakwater, gauges,
 # closure and numerics, but the wave is Grimshaw's third-order solitary wave (H = 0.07 m,
 # h = 0.14 m) put in at x = -1.2 m instead of the Goring paddle, in a 2.7 m flume (-1.9 to 0.8 m)
-# run to 1.3 s: the transmitted crest passes E3 at about 1.1 s, before the end wall's reflection
+# run to 1.2 s: the transmitted crest passes E3 at about 1.1 s, before the end wall's reflection
 # returns. K_T only (K_R's window, 0.6-1.6 s after the E1 crest, is beyond the record). A
 # sixteenth of the full flume's particle-steps per level, so 1.25 mm (264,000 particles) takes
 # about 1.5 h on 2 cores. The ladder scales spacing, dt, shifting.beta and collision.contact_time
@@ -17,7 +17,7 @@ walls:
   - {name: left, point: [-1.9, 0.0], normal: [1.0, 0.0]}
   - {name: end, point: [0.8, 0.0], normal: [-1.0, 0.0]}
 physics: {density: 1000.0, gravity: [0.0, -9.81]}
-time: {end: 1.3, dt: 0.001, retries: 2}
+time: {end: 1.2, dt: 0.001, retries: 2}
 cpm: {max_speed: 5.0, wall_min_distance: 0.25, density_relaxation_time: 0.02, ppe_diagonal_shift: 1.0e-6, surface_neighbor_fraction: 0.5}
 parts:
   structures:
