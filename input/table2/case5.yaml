@@ -4,7 +4,7 @@
 # end wall at x = 4.0 m (flume length 6.5 m); y = 0 on the bed.
 scene: Ren et al. 2019 Table 2 case 5 (a = 0.10 m, b = 0.10 m), coarse
 domain: {lo: [-2.55, -0.05], hi: [4.05, 0.6]}   # room for the run-up on the end wall
-particles: {spacing: 0.005}
+particles: {spacing: 0.005, perturbation: 0.02, seed: 1}   # [L0] an exact lattice is squeezed into rows under the crest that the shift never breaks up (docs/stability.md; docs/validation.md, sessions 49-50)
 fluid:
   - {lo: [-2.5, 0.0], hi: [4.0, 0.14]}
 walls:

@@ -115,13 +115,17 @@ if os.path.exists(fine) and os.path.exists(coarse):
     z["parts"]["shifting"]["strain_length"] = 0.15
     t.check("parts.shifting.strain_length" in differing_keys(z, y), "a changed shifting.strain_length is reported")
 
-# The short-flume ladder input starts from a perturbed lattice: on the exact one its 2.5 mm level
-# fails at the seaward toe (the rows the crest squeezes the water into never break up; session 49,
-# docs/stability.md). The perturbation is in units of L0 and the error ladder leaves it alone, so
-# it holds at every level.
-short = os.path.join(a.work, "ladder_breakwater_short", "used_config.yaml")
-pert = comparable(short)["particles"].get("perturbation", 0.0) if os.path.exists(short) else 0.0
-t.check(pert >= 0.01, f"input/ladder/breakwater_short.yaml starts from a lattice perturbed by >= 0.01 L0 ({pert:g})")
+# The breakwater inputs start from a perturbed lattice: on the exact one the water under the crest
+# is squeezed into rows that the shift never breaks up, and the arc method then flags interior
+# particles at the seaward toe as surface (session 49: the short flume's 2.5 mm level and one 10 mm
+# seed of four failed there; docs/stability.md). The perturbation is in units of L0 and the error
+# ladder leaves it alone, so it holds at every level. The paper's case, its coarse twin and the
+# six breakwaters of Table 2 carry it since session 50.
+for name in ["solitary", "solitary_coarse", "ladder_breakwater_short"] + [f"table2_case{i}" for i in range(1, 7)]:
+    used = os.path.join(a.work, name, "used_config.yaml")
+    pert = comparable(used)["particles"].get("perturbation", 0.0) if os.path.exists(used) else 0.0
+    t.check(pert >= 0.01, f"input/{name.replace('_', '/', 1) if name.startswith(('ladder_', 'table2_')) else name}.yaml "
+            f"starts from a lattice perturbed by >= 0.01 L0 ({pert:g})")
 
 # The documentation check can fail: a key taken out of its section's rows is reported.
 sample = [p for paths in configs for p in paths if p.startswith("cpm.")]
