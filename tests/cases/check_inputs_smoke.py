@@ -121,11 +121,10 @@ if os.path.exists(fine) and os.path.exists(coarse):
 # seed of four failed there; docs/stability.md). The perturbation is in units of L0 and the error
 # ladder leaves it alone, so it holds at every level. The paper's case, its coarse twin and the
 # six breakwaters of Table 2 carry it since session 50.
-for name in ["solitary", "solitary_coarse", "ladder_breakwater_short"] + [f"table2_case{i}" for i in range(1, 7)]:
-    used = os.path.join(a.work, name, "used_config.yaml")
+for name in ["solitary", "solitary_coarse", "ladder/breakwater_short"] + [f"table2/case{i}" for i in range(1, 7)]:
+    used = os.path.join(a.work, name.replace("/", "_"), "used_config.yaml")
     pert = comparable(used)["particles"].get("perturbation", 0.0) if os.path.exists(used) else 0.0
-    t.check(pert >= 0.01, f"input/{name.replace('_', '/', 1) if name.startswith(('ladder_', 'table2_')) else name}.yaml "
-            f"starts from a lattice perturbed by >= 0.01 L0 ({pert:g})")
+    t.check(pert >= 0.01, f"input/{name}.yaml starts from a lattice perturbed by >= 0.01 L0 ({pert:g})")
 
 # The documentation check can fail: a key taken out of its section's rows is reported.
 sample = [p for paths in configs for p in paths if p.startswith("cpm.")]
