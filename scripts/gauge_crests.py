@@ -21,6 +21,16 @@ runs, per window, the mean, the sample standard deviation and the range of K_T a
 them. Where a breaking flow amplifies round-off, two single runs differ by that spread, and a
 difference between two inputs smaller than it is not resolved (docs/validation.md, session 15).
 
+--shape: is each crest a solitary wave? For the incident and the transmitted crest: the time
+eta takes to rise from half the crest to the crest (front) and to fall back to half (rear), each
+over that of a solitary wave of the same height, H sech^2(k (x - c t)) with k = sqrt(3 H / 4 h^3)
+and c = sqrt(g (h + H)) (h: parts.gauges.still_water_level), and the energy the crest carries
+past the gauge, rho g c * integral of eta^2 dt from the zero crossing before the crest to the one
+after it, at most 0.5 s either side (so that E1's incident crest leaves out the reflected one). The
+energy ratio to the power 2/3 is the K_T of a solitary wave with the transmitted crest's energy:
+a transmitted crest that reads higher than that is a transient narrower than a solitary wave of
+its height, not one that will travel on (docs/validation.md, Wave flume, session 51).
+
 --part: where the runs part. Each run after the first is compared with the first, gauge by
 gauge (its series interpolated linearly onto the first run's times, over the time both records
 cover): the first time |eta - eta_first| exceeds each of 1e-4, 5e-4 and 1e-3 m (--part-thresholds),
@@ -117,6 +127,59 @@ def analyse(run, windows):
     return out
 
 
+def still_water_level(run):
+    """parts.gauges.still_water_level of the run's used_config.yaml, or None."""
+    path = os.path.join(run, "used_config.yaml")
+    if os.path.exists(path):
+        m = re.search(r"still_water_level:\s*([0-9.eE+-]+)", open(path).read())
+        if m:
+            return float(m.group(1))
+    return None
+
+
+def crest_shape(t, e, lo, hi, h, g=9.81, rho=1000.0, reach=0.5):
+    """The crest of e in [lo, hi]: (height, time, front ratio, rear ratio, energy [J/m]). The ratios
+    are the half-height rise and fall times over a solitary wave's of that height in depth h;
+    the energy is rho g c * integral of e^2 dt between the zero crossings around the crest (at
+    most `reach` s away)."""
+    H, tc = peak(t, e, lo, hi)
+    if not math.isfinite(H) or H <= 0:
+        return None
+    i = int(np.flatnonzero(t == tc)[0])
+
+    def walk(step, level, limit):
+        j = i
+        while 0 <= j + step < len(e) and abs(t[j + step] - tc) <= limit and np.isfinite(e[j + step]) \
+                and e[j + step] > level:
+            j += step
+        return j
+
+    jf, jr = walk(-1, H / 2, 10.0), walk(+1, H / 2, 10.0)
+    k, c = math.sqrt(3 * H / (4 * h ** 3)), math.sqrt(g * (h + H))
+    half = math.acosh(math.sqrt(2.0)) / (k * c)  # H sech^2(k c t) = H / 2
+    a, b = walk(-1, 0.0, reach), walk(+1, 0.0, reach)
+    seg = np.where(np.isfinite(e[a:b + 1]), e[a:b + 1], 0.0)
+    energy = rho * g * c * float(np.trapz(seg ** 2, t[a:b + 1]))
+    return H, tc, (tc - t[jf]) / half, (t[jr] - tc) / half, energy
+
+
+def shape(run):
+    """Incident and transmitted crest_shape of a flume run, and the energy K_T
+    ((E_transmitted / E_incident)^(2/3)); None without a still-water level."""
+    h = still_water_level(run)
+    if h is None:
+        return None
+    g = json.load(open(os.path.join(run, "summary.json")))["results"]["gauges"]
+    cols = read_csv(os.path.join(run, "gauges.csv"))
+    inc, tra = transmission_gauges(run, g["crests"])
+    t = np.array(cols["time"]) - g["time_origin"]
+    si = crest_shape(t, np.array(cols[inc]), -0.5, 0.5, h)
+    st = crest_shape(t, np.array(cols[tra]), 0.0, t[-1], h)
+    if si is None or st is None:
+        return None
+    return si, st, (st[4] / si[4]) ** (2.0 / 3.0)
+
+
 def parting(first, other, thresholds):
     """Per gauge common to both runs: (gauge, [first time |d| > thr or None per threshold],
     largest |d|, its time), d = other's eta interpolated onto first's times minus first's eta."""
@@ -161,12 +224,26 @@ def main():
                    help="moving-average windows [s] (0 = the series as written)")
     p.add_argument("--ensemble", action="store_true",
                    help="also print the mean, standard deviation and range of K_T and K_R over the runs")
+    p.add_argument("--shape", action="store_true",
+                   help="also print each crest's front and rear over a solitary wave's, and the energy K_T")
     p.add_argument("--part", action="store_true",
                    help="also print, per gauge, when each run parts from the first one")
     p.add_argument("--part-thresholds", type=float, nargs="+", default=[1e-4, 5e-4, 1e-3],
                    help="differences [m] for --part")
     a = p.parse_args()
     results = [analyse(r, a.windows) for r in a.runs]
+    if a.shape:
+        print("crest shapes: half-height rise (front) and fall (rear) times over a solitary wave's of the "
+              "crest's height; energy rho g c int eta^2 dt; energy K_T = (E_t / E_i)^(2/3)")
+        for r in a.runs:
+            sh = shape(r)
+            if sh is None:
+                print(f"  {r}: no parts.gauges.still_water_level in used_config.yaml")
+                continue
+            si, st, ke = sh
+            print(f"  {r}: incident {si[0]:.4f} m, front {si[2]:.3f}, rear {si[3]:.3f}, {si[4]:.2f} J/m; "
+                  f"transmitted {st[0]:.4f} m at {st[1]:.3f} s, front {st[2]:.3f}, rear {st[3]:.3f}, "
+                  f"{st[4]:.2f} J/m; K_T {100 * st[0] / si[0]:.1f} %, energy K_T {100 * ke:.1f} %")
     if a.part:
         if len(a.runs) < 2:
             sys.exit("gauge_crests.py: --part needs at least two runs")

@@ -7,7 +7,12 @@ summary must give K_R mean 0.20, sample standard deviation 0.02 and range 0.18-0
 standard deviation 0. A fourth gauge E4 onshore of E3 must not be taken for the transmitted one
 (used_config.yaml names E3). Last, --part: a run whose E3 differs from the first's by
 1e-3 m (t - 2.5 s) after t = 2.5 s and whose E1 is the same must part at E3 at 2.6 / 3.0 / 3.5 s
-for 1e-4 / 5e-4 / 1e-3 m and never at E1."""
+for 1e-4 / 5e-4 / 1e-3 m and never at E1. And --shape (still-water level 0.14 m): the incident
+crest, sech^2 at w = 6 /s where a solitary wave of 0.065 m in 0.14 m has k c = 5.977 /s, rises and
+falls in 0.996 of that wave's time; the transmitted one (0.95 H sech^2, its half-height times set by
+0.95 H while its crest is 1.05 H) in 0.927 of a solitary wave's of 1.05 H; the energy K_T
+(0.95^2 of the incident's integral, plus the spike's, times c_t / c_i) is 0.943; a run without a
+still-water level gets no shape."""
 import json
 import math
 import os
@@ -40,7 +45,7 @@ def write_run(d, kr_true, drift=0.0):
     json.dump({"results": {"gauges": {"crests": crests, "time_origin": t0, "K_T": 1.05}}},
               open(os.path.join(d, "summary.json"), "w"))
     open(os.path.join(d, "used_config.yaml"), "w").write(
-        "parts:\n  gauges:\n    transmission: {incident: E1, transmitted: E3, reflection_window: [0.6, 1.6]}\n")
+        "parts:\n  gauges:\n    still_water_level: 0.14\n    transmission: {incident: E1, transmitted: E3, reflection_window: [0.6, 1.6]}\n")
 
 
 with tempfile.TemporaryDirectory() as d:
@@ -57,6 +62,9 @@ with tempfile.TemporaryDirectory() as d:
     pd = os.path.join(d, "parted")
     os.makedirs(pd)
     write_run(pd, 0.2, drift=1e-3)
+    sh = gauge_crests.shape(d)
+    os.remove(os.path.join(pd, "used_config.yaml"))
+    no_level = gauge_crests.shape(pd)
     part = {g: (over, dmax, tmax) for g, over, dmax, tmax in gauge_crests.parting(d, pd, [1e-4, 5e-4, 1e-3])}
 
 check(pair == ("E1", "E3"), f"the gauges of K_T: {pair} (used_config.yaml's E1 and E3, not the onshore-most E4)")
@@ -79,4 +87,14 @@ over = part["E3"][0]
 check(all(x is not None for x in over) and all(abs(x - e) < 0.004 for x, e in zip(over, (2.6, 3.0, 3.5))),
       f"--part E3 parts at {over} (2.6, 3.0, 3.5 s)")
 check(abs(part["E3"][1] - 1.5e-3) < 1e-5 and part["E3"][2] > 3.99, f"--part E3 largest {part['E3'][1]:.2e} m at {part['E3'][2]:.3f} s (1.5e-3 at 4.0)")
+check(sh is not None, "--shape: a shape for a run with a still-water level")
+if sh is not None:
+    si, st, ke = sh
+    check(abs(si[2] - 0.99) < 0.02 and abs(si[3] - 0.99) < 0.02,
+          f"--shape incident front {si[2]:.3f}, rear {si[3]:.3f} (0.996, less up to one 2.5 ms sample)")
+    check(abs(st[0] - 1.05 * H) < 2e-4 and abs(st[1] - 0.7) < 0.003, f"--shape transmitted crest {st[0]:.5f} m at {st[1]:.4f} s (1.05 H at 0.7 s)")
+    check(abs(st[2] - 0.92) < 0.02 and abs(st[3] - 0.92) < 0.02,
+          f"--shape transmitted front {st[2]:.3f}, rear {st[3]:.3f} (0.927, less up to one sample)")
+    check(abs(ke - 0.943) < 0.005, f"--shape energy K_T {ke:.4f} (0.943)")
+check(no_level is None, "--shape: no shape without parts.gauges.still_water_level")
 finish()
