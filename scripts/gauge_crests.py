@@ -97,13 +97,19 @@ def transmission_gauges(run, crests):
     return min(crests, key=lambda n: crests[n]["x"]), max(crests, key=lambda n: crests[n]["x"])
 
 
-def analyse(run, windows):
+def load(run):
+    """summary.json's gauge results, gauges.csv's columns, the incident and transmitted gauges and
+    the time from the origin (the incident crest) of a flume run."""
     g = json.load(open(os.path.join(run, "summary.json")))["results"]["gauges"]
     if "K_T" not in g:
         sys.exit(f"gauge_crests.py: {run}/summary.json has no K_T (a run with parts.gauges.transmission)")
     cols = read_csv(os.path.join(run, "gauges.csv"))
     inc, tra = transmission_gauges(run, g["crests"])
-    t = np.array(cols["time"]) - g["time_origin"]
+    return g, cols, inc, tra, np.array(cols["time"]) - g["time_origin"]
+
+
+def analyse(run, windows):
+    g, cols, inc, tra, t = load(run)
     ei, et = np.array(cols[inc]), np.array(cols[tra])
     Hi, _ = peak(t, ei, -0.5, 0.5)
     above = np.flatnonzero((np.abs(t) < 1.0) & (ei > Hi / 2))
@@ -169,10 +175,7 @@ def shape(run):
     h = still_water_level(run)
     if h is None:
         return None
-    g = json.load(open(os.path.join(run, "summary.json")))["results"]["gauges"]
-    cols = read_csv(os.path.join(run, "gauges.csv"))
-    inc, tra = transmission_gauges(run, g["crests"])
-    t = np.array(cols["time"]) - g["time_origin"]
+    g, cols, inc, tra, t = load(run)
     si = crest_shape(t, np.array(cols[inc]), -0.5, 0.5, h)
     st = crest_shape(t, np.array(cols[tra]), 0.0, t[-1], h)
     if si is None or st is None:
