@@ -171,7 +171,7 @@ def crest_shape(t, e, lo, hi, h, g=9.81, rho=1000.0, reach=0.5):
 
 def shape(run):
     """Incident and transmitted crest_shape of a flume run, and the energy K_T
-    ((E_transmitted / E_incident)^(2/3)); None without a still-water level."""
+    ((E_transmitted / E_incident)^(2/3)); None without a still-water level or a positive crest."""
     h = still_water_level(run)
     if h is None:
         return None
@@ -241,7 +241,9 @@ def main():
         for r in a.runs:
             sh = shape(r)
             if sh is None:
-                print(f"  {r}: no parts.gauges.still_water_level in used_config.yaml")
+                why = ("no parts.gauges.still_water_level in used_config.yaml" if still_water_level(r) is None
+                       else "no positive incident or transmitted crest in gauges.csv")
+                print(f"  {r}: {why}")
                 continue
             si, st, ke = sh
             print(f"  {r}: incident {si[0]:.4f} m, front {si[2]:.3f}, rear {si[3]:.3f}, {si[4]:.2f} J/m; "
