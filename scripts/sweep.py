@@ -4,7 +4,7 @@ Wave flume, session 43, the mixing length):
 
   scripts/sweep.py BASE.yaml --set parts.viscosity.mixing_length=0.0075,0.01,0.015,0.02
                    [--set time.end=3.55] [--restart CHECKPOINT.h5] [--ranks 2] [--out output/sweep]
-                   [--windows 0 0.05 0.1] [--plot-only]
+                   [--windows 0 0.05 0.1] [--kt-only] [--plot-only]
 
 --set KEY=V1,V2,...: KEY is a dotted path into the YAML (list items by index, e.g.
 parts.structures.blocks.0.height). The first --set with several values is the one swept; every
@@ -21,6 +21,9 @@ computed them, and with --windows W > 0 both again after a centred moving averag
 scripts/gauge_crests.py does) and OUT/sweep.png (K_T and K_R against the value). A run that fails
 or ends before K_T / K_R are measured does not stop the others; the script exits with 1 naming it
 (a record long enough for K_T but not for the reflection window keeps its K_T, and so on).
+--kt-only: the input gives K_T only, its reflection window lying beyond its record by design (the
+short flume, input/ladder/breakwater_short.yaml): a completed run with K_T counts as completed
+(status "completed (K_T only)" where K_R is missing) and does not make the script exit with 1.
 --plot-only re-reads the run folders already in OUT.
 """
 import argparse
@@ -110,6 +113,8 @@ def main():
     ap.add_argument("--timeout", type=float, default=86400.0, help="seconds per run before it counts as hung")
     ap.add_argument("--windows", type=float, nargs="+", default=[0.0],
                     help="moving-average windows [s] for K_T / K_R besides cpm's own (W = 0)")
+    ap.add_argument("--kt-only", action="store_true",
+                    help="K_T is all the input can give (no reflection window in its record): no K_R is not a failure")
     ap.add_argument("--plot-only", action="store_true")
     a = ap.parse_args()
     if not os.path.exists(a.base):
@@ -162,6 +167,8 @@ def main():
             kr_ok = status == "completed" and g.get("K_R") is not None and not g.get("reflection_window_beyond_record")
             if status == "completed" and g.get("K_T") is None and g.get("K_R") is None:
                 status = "no K_T / K_R (parts.gauges.transmission)"
+            elif status == "completed" and kt_ok and not kr_ok and a.kt_only:
+                status = "completed (K_T only)"
             elif status == "completed" and not (kt_ok and kr_ok):
                 status = "record too short for " + " and ".join(
                     n for n, ok in (("K_T", kt_ok), ("K_R", kr_ok)) if not ok) + " (raise time.end)"
@@ -187,7 +194,7 @@ def main():
         else:
             print(f"{key} = {r['value']}: {r['status']} (no K_T, K_R)")
     print("wrote", os.path.join(a.out, "sweep.csv"), "and sweep.png")
-    bad = [r["value"] for r in rows if r["status"] != "completed"]
+    bad = [r["value"] for r in rows if r["status"] not in ("completed", "completed (K_T only)")]
     if bad:
         raise SystemExit(f"sweep.py: {key} = {', '.join(bad)}: did not complete, or ended too early for K_T / K_R (see sweep.csv)")
 

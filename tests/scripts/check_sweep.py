@@ -4,7 +4,8 @@ reads the input it is given and writes summary.json with K_T = 1 - l and K_R = 1
 sweep over l = 0.01, 0.02, 0.03 (l = 0.02: its record flagged too short for K_R) with a second, fixed --set and --restart must: write each run's
 input as the base with exactly those two values changed (every other key as in the base, 1e-6
 still a number), pass --restart to cpm, write sweep.csv with the stand-in's figures, draw
-sweep.png, keep K_T but not K_R for l = 0.02, exit 1 naming l = 0.02 and 0.03; a key that is not in the base stops it before any run, naming
+sweep.png, keep K_T but not K_R for l = 0.02, exit 1 naming l = 0.02 and 0.03; with --kt-only the short record is no failure (exit 0, status
+"completed (K_T only)") but the failed run still is; a key that is not in the base stops it before any run, naming
 the key; two swept keys are refused."""
 import csv
 import os
@@ -90,6 +91,19 @@ with tempfile.TemporaryDirectory() as d:
         s = json.load(open(os.path.join(out, f"mixing_length_{v}", "summary.json")))
         check(s["restart"] == "CK.h5", "--restart passed to cpm")
     check(os.path.getsize(os.path.join(out, "sweep.png")) > 1000, "sweep.png drawn")
+    # --kt-only: an input that gives K_T only (the short flume); no K_R is then not a failure
+    out2 = os.path.join(d, "ktonly")
+    r = subprocess.run([sys.executable, SCRIPT, base, "--set", "parts.viscosity.mixing_length=0.01,0.02", "--kt-only",
+                        "--out", out2, "--cpm", cpm, "--mpiexec", mpiexec], capture_output=True, text=True)
+    rows2 = list(csv.DictReader(open(os.path.join(out2, "sweep.csv"))))
+    check(r.returncode == 0 and [rw["status"] for rw in rows2] == ["completed", "completed (K_T only)"] and
+          abs(float(rows2[1]["K_T"]) - 0.98) < 1e-12 and rows2[1]["K_R"] == "nan" and
+          abs(float(rows2[0]["K_R"]) - 0.1) < 1e-12,
+          f"--kt-only: exit {r.returncode}, statuses {[rw['status'] for rw in rows2]}, K_T kept, K_R where measured")
+    r = subprocess.run([sys.executable, SCRIPT, base, "--set", "parts.viscosity.mixing_length=0.02,0.03", "--kt-only",
+                        "--out", os.path.join(d, "ktonly2"), "--cpm", cpm, "--mpiexec", mpiexec], capture_output=True, text=True)
+    check(r.returncode == 1 and "mixing_length = 0.03" in r.stderr and "0.02" not in r.stderr.split("mixing_length =")[1].split(":")[0],
+          f"--kt-only still fails a failed run, and only it: exit {r.returncode} ({r.stderr.strip()})")
     for bad, what in (("parts.viscosty.nu=1,2", "key 'parts.viscosty' not found"),
                       ("parts.structures.blocks.2.height=1,2", "no list item 2")):
         r = subprocess.run([sys.executable, SCRIPT, base, "--set", bad, "--out", os.path.join(d, "bad"),
