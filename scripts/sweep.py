@@ -40,6 +40,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from cpmio import run_cpm  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+KT_ONLY = "completed (K_T only)"  # the status of a run with --kt-only whose record has no K_R
 
 
 class Loader(yaml.SafeLoader):
@@ -168,7 +169,7 @@ def main():
             if status == "completed" and g.get("K_T") is None and g.get("K_R") is None:
                 status = "no K_T / K_R (parts.gauges.transmission)"
             elif status == "completed" and kt_ok and not kr_ok and a.kt_only:
-                status = "completed (K_T only)"
+                status = KT_ONLY
             elif status == "completed" and not (kt_ok and kr_ok):
                 status = "record too short for " + " and ".join(
                     n for n, ok in (("K_T", kt_ok), ("K_R", kr_ok)) if not ok) + " (raise time.end)"
@@ -194,7 +195,7 @@ def main():
         else:
             print(f"{key} = {r['value']}: {r['status']} (no K_T, K_R)")
     print("wrote", os.path.join(a.out, "sweep.csv"), "and sweep.png")
-    bad = [r["value"] for r in rows if r["status"] not in ("completed", "completed (K_T only)")]
+    bad = [r["value"] for r in rows if r["status"] not in ("completed", KT_ONLY)]
     if bad:
         raise SystemExit(f"sweep.py: {key} = {', '.join(bad)}: did not complete, or ended too early for K_T / K_R (see sweep.csv)")
 

@@ -102,7 +102,7 @@ with tempfile.TemporaryDirectory() as d:
           f"--kt-only: exit {r.returncode}, statuses {[rw['status'] for rw in rows2]}, K_T kept, K_R where measured")
     r = subprocess.run([sys.executable, SCRIPT, base, "--set", "parts.viscosity.mixing_length=0.02,0.03", "--kt-only",
                         "--out", os.path.join(d, "ktonly2"), "--cpm", cpm, "--mpiexec", mpiexec], capture_output=True, text=True)
-    check(r.returncode == 1 and "mixing_length = 0.03" in r.stderr and "0.02" not in r.stderr.split("mixing_length =")[1].split(":")[0],
+    check(r.returncode == 1 and "mixing_length = 0.03:" in r.stderr and "0.02, 0.03" not in r.stderr,
           f"--kt-only still fails a failed run, and only it: exit {r.returncode} ({r.stderr.strip()})")
     for bad, what in (("parts.viscosty.nu=1,2", "key 'parts.viscosty' not found"),
                       ("parts.structures.blocks.2.height=1,2", "no list item 2")):
