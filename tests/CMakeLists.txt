@@ -64,7 +64,7 @@ cpm_unit(test_k_epsilon)
 cpm_mpi_test(test_k_epsilon 1)
 
 # Post-processing scripts checked on synthetic outputs whose answer is known.
-foreach(script gauge_crests surface_roughness disorder_map breakwater_study sweep)
+foreach(script gauge_crests surface_roughness disorder_map breakwater_study sweep openfoam_reference)
   add_test(NAME script_${script}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_${script}.py)
   set_tests_properties(script_${script} PROPERTIES LABELS "script")

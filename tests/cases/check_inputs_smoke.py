@@ -121,7 +121,7 @@ if os.path.exists(fine) and os.path.exists(coarse):
 # seed of four failed there; docs/stability.md). The perturbation is in units of L0 and the error
 # ladder leaves it alone, so it holds at every level. The paper's case, its coarse twin and the
 # six breakwaters of Table 2 carry it since session 50.
-for name in ["solitary", "solitary_coarse", "ladder/breakwater_short"] + [f"table2/case{i}" for i in range(1, 7)]:
+for name in ["solitary", "solitary_coarse", "ladder/breakwater_short", "ladder/breakwater_long"] + [f"table2/case{i}" for i in range(1, 7)]:
     used = os.path.join(a.work, name.replace("/", "_"), "used_config.yaml")
     pert = comparable(used)["particles"].get("perturbation", 0.0) if os.path.exists(used) else 0.0
     t.check(pert >= 0.01, f"input/{name}.yaml starts from a lattice perturbed by >= 0.01 L0 ({pert:g})")

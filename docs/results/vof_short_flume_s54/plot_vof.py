@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The short flume (input/ladder/breakwater_short.yaml) in cpm and in OpenFOAM's interFoam
-(scripts/reference/openfoam_short_flume.py): eta at E1 and E3 against the time from the E1 crest,
+(scripts/reference/openfoam_flume.py): eta at E1 and E3 against the time from the E1 crest,
 at 5 and 2.5 mm, and compare.csv (crests, K_T, averaged K_T, crest shape; scripts/gauge_crests.py's
 measures; the record ends 0.83 s after the E1 crest, before E3 falls to half its crest, so
 the rear and the energy of the transmitted crest are not measured). Reads the run folders beside this file; writes vof_e3.png and compare.csv there.
