@@ -6,7 +6,7 @@ part of the build or the tests.
 
   apt-get install openfoam                      # once (not in scripts/install_deps.sh)
   scripts/reference/openfoam_flume.py CASE SPACING [--flume short|long|full] [--end T]
-      [--model laminar|kOmegaSST] [--run]
+      [--model laminar|kOmegaSST] [--run | --resume]
   scripts/reference/openfoam_gauges.py CASE RUN_DIR   # eta at E1-E3 as a cpm run folder
   scripts/gauge_crests.py RUN_DIR --windows 0 0.05 0.1 --shape
 
@@ -32,9 +32,12 @@ paddle, and the internal faces at x = -0.9 m, at rest): a point between them mov
 linear interpolation of the two, the mesh beyond -0.9 m not at all, so the gauges and the block
 stay on a fixed mesh. The paddle's column is meshed with cells twice as long in x, the flume
 beyond 0.9 m four times, where only the transmitted wave runs away (it comes back from the end
-wall after the record ends); square cells from -0.9 to 0.9 m. (A Laplacian mesh motion with the
-bed and top sliding in the paddle's column went unstable within 0.35 s in the air where they meet
-the fixed part: session 55.)
+wall after the record ends); square cells from -0.9 to 0.9 m. `--run` moves the mesh only until
+1.4 s (the paddle stops at 1.370 s) and goes on from there on a static mesh, which reads the moved
+points: the same flow at a third of the cost per step. (A Laplacian mesh motion with the bed and
+top sliding in the paddle's column went unstable within 0.35 s in the air where they meet the
+fixed part: session 55.) `--resume` writes nothing and continues a decomposed case from its
+latest written time.
 
 All: walls no-slip; water 0.14 m deep, air above to y = 0.30 m (open top, total pressure 0); the
 block 0.02 m wide and 0.10 m high at x = 0 is cut out of the mesh (no-slip). Water rho 1000,
@@ -185,10 +188,21 @@ def check_centres(path, cx, cy):
             os.remove(os.path.join(path, "0", f))
 
 
+def paddle_duration():
+    """[s] the paddle's motion (goring.cpp): 2 / (k c) (acosh(1 / sqrt(0.002)) + H / h)."""
+    k, c = math.sqrt(3 * H / (4 * h ** 3)), math.sqrt(g * (h + H))
+    return 2 / (k * c) * (math.acosh(1 / math.sqrt(0.002)) + H / h)
+
+
+# The full flume's mesh is static from the first write time (every 0.1 s) after the paddle stops.
+STATIC_FROM = math.ceil(paddle_duration() / 0.1 - 1e-9) * 0.1
+MOVING = " correctPhi yes; moveMeshOuterCorrectors no; checkMeshCourantNo no;"  # PIMPLE, moving mesh
+
+
 def goring(t_end, dt=1e-3):
     """cpm's paddle (src/scene/goring.cpp, the KdV law from t = 0): times [s], displacements [m]."""
     k, c, kl = math.sqrt(3 * H / (4 * h ** 3)), math.sqrt(g * (h + H)), math.acosh(1 / math.sqrt(0.002))
-    lam, amp, dur = kl / k, H / (k * h), 2 / (k * c) * (kl + H / h)
+    lam, amp, dur = kl / k, H / (k * h), paddle_duration()
     ts = np.arange(0.0, min(t_end, dur + 0.05) + dt / 2, dt)
     X = np.zeros_like(ts)
     for n, t in enumerate(ts):
@@ -262,10 +276,15 @@ def main():
     ap.add_argument("--ytop", type=float, default=0.30, help="top of the air [m]")
     ap.add_argument("--max-co", type=float, default=0.25, help="maxCo and maxAlphaCo")
     ap.add_argument("--run", action="store_true", help="decompose and run interFoam on 2 ranks")
+    ap.add_argument("--resume", action="store_true",
+                    help="write nothing: continue CASE's decomposed run from its latest time to the end")
     a = ap.parse_args()
     os.environ.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
     xs, factors, end, paddle = FLUMES[a.flume]
     a.end = end if a.end is None else a.end
+    if a.resume:
+        run(a.case, a.end, paddle, resume=True)
+        return
     c = Case(a.case, a.spacing, a.ytop, xs, factors)
     D = a.spacing
     patches = c.patches()
@@ -307,12 +326,12 @@ interpolationSchemes { default linear; }
 snGradSchemes { default corrected; }
 wallDist { method meshWave; }
 """)
-    moving = " correctPhi yes; moveMeshOuterCorrectors no; checkMeshCourantNo no;" if paddle else ""
+    moving = MOVING if paddle else ""
     c.write("system/fvSolution", "dictionary", f"""solvers
 {{
     "alpha.water.*" {{ nAlphaCorr 2; nAlphaSubCycles 1; cAlpha 1; MULESCorr yes; nLimiterIter 5;
                       solver smoothSolver; smoother symGaussSeidel; tolerance 1e-8; relTol 0; }}
-    "pcorr.*" {{ solver PCG; preconditioner DIC; tolerance 1e-5; relTol 0; }}
+    "pcorr.*" {{ solver GAMG; smoother DIC; tolerance 1e-5; relTol 0; }}
     p_rgh {{ solver GAMG; smoother DIC; tolerance 1e-7; relTol 0.01; }}
     p_rghFinal {{ $p_rgh; relTol 0; }}
     "(U|k|omega).*" {{ solver smoothSolver; smoother symGaussSeidel; tolerance 1e-7; relTol 0; }}
@@ -366,9 +385,40 @@ sigma 0;
           f"{'' if paddle else ' and the wave'})")
     if a.run:
         subprocess.run(["decomposePar", "-force"], cwd=a.case, check=True, stdout=open(os.path.join(a.case, "log.decomposePar"), "w"))
-        env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-        subprocess.run(["mpirun", "-n", "2", "interFoam", "-parallel"], cwd=a.case, check=True, env=env,
-                       stdout=open(os.path.join(a.case, "log.interFoam"), "w"), stderr=subprocess.STDOUT)
+        run(a.case, a.end, paddle)
+
+
+def run(case, end, paddle, resume=False):
+    """interFoam on 2 ranks to `end`. With the paddle, the mesh moves only until STATIC_FROM (the
+    paddle is at rest from 1.370 s): the run stops there and goes on from that written time on a
+    static mesh (staticFvMesh reads the moved points from the time folder), which is the same
+    flow at a third of the cost per step. `resume`: go on from the latest written time."""
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    ctrl = os.path.join(case, "system", "controlDict")
+
+    def stage(stop, static, log):
+        text = open(ctrl).read()
+        text = re.sub(r"endTime [0-9.eE+-]+;", f"endTime {stop:g};", text)
+        if resume or static:
+            text = text.replace("startFrom startTime;", "startFrom latestTime;")
+        open(ctrl, "w").write(text)
+        if static:  # interFoam's moving-mesh settings expect a moving mesh (Uf): off with them
+            for rel, old, new in (("constant/dynamicMeshDict", r"dynamicFvMesh \w+;", "dynamicFvMesh staticFvMesh;"),
+                                  ("system/fvSolution", re.escape(MOVING), "")):
+                path = os.path.join(case, rel)
+                text = open(path).read()
+                open(path, "w").write(re.sub(old, new, text))
+        subprocess.run(["mpirun", "-n", "2", "interFoam", "-parallel"], cwd=case, check=True, env=env,
+                       stdout=open(os.path.join(case, log), "a" if resume else "w"), stderr=subprocess.STDOUT)
+
+    if not paddle:
+        stage(end, False, "log.interFoam")
+        return
+    times = [float(t) for t in os.listdir(os.path.join(case, "processor0")) if re.fullmatch(r"[0-9.eE+-]+", t)]
+    latest = max(times) if times else 0.0
+    if latest < STATIC_FROM - 1e-9 and end > STATIC_FROM:
+        stage(STATIC_FROM, False, "log.interFoam")
+    stage(end, True, "log.interFoam.static")
 
 
 if __name__ == "__main__":

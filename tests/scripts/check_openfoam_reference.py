@@ -4,7 +4,8 @@ is checked on cases whose answer is known.
 - openfoam_flume.goring, the paddle table of the full flume, against cpm's Goring law written
   another way: at rest at t = 0, never moving back, the stroke 2H/(kh) = 0.2286 m from the end of
   the motion, and its numerical derivative equal to the closed-form paddle velocity
-  c H / (h cosh^2 theta + H) (src/scene/goring.cpp) to 1e-4 m/s.
+  c H / (h cosh^2 theta + H) (src/scene/goring.cpp) to 1e-4 m/s; at rest from the time the run
+  stops moving the mesh.
 - openfoam_flume.Case for each flume: the cells' count, that none lies in the block, that their
   areas add up to the flume less the block, and that each patch's faces lie on its wall and
   cover it (left and right walls 0.30 m, the bed the flume less the block's 0.02 m, the block
@@ -46,6 +47,10 @@ for i in range(1, len(ts) - 1):
     u = c * H / (h * math.cosh(th) ** 2 + H)
     err = max(err, abs((X[i + 1] - X[i - 1]) / (ts[i + 1] - ts[i - 1]) - u))
 check(err < 1e-4, f"paddle: dX/dt against c H / (h cosh^2 + H): largest difference {err:.2e} m/s")
+rest = [x for t, x in zip(ts, X) if t >= F.STATIC_FROM - 1e-9]
+check(F.paddle_duration() <= F.STATIC_FROM and rest and all(x == stroke for x in rest),
+      f"paddle: at rest ({len(rest)} entries at the stroke) from {F.STATIC_FROM:g} s, where the mesh stops "
+      f"moving (the motion ends at {F.paddle_duration():.4f} s)")
 
 # --- the meshes -----------------------------------------------------------------------------------
 with tempfile.TemporaryDirectory() as d:
