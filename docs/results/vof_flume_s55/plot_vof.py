@@ -47,7 +47,11 @@ for col, (flume, levels) in enumerate(panels):
             vof = name.startswith("vof")
             kw = dict(lw=1.8, color="k" if level == "2.5mm" else "0.45") if vof else \
                 dict(lw=0.9, alpha=0.75, color="tab:blue" if level == "2.5mm" else "tab:orange")
-            lab = f"{'interFoam' if vof else 'cpm ' + name.split('_')[-1]} {level}: K_T {100 * res[0][1]:.1f} %" + \
+            if name.endswith("two_stage"):  # the mesh moving only until the paddle stops
+                kw.update(ls="--", color="tab:red", lw=1.2)
+            who = ("interFoam" + (" (static from 1.4 s)" if name.endswith("two_stage") else "")) if vof \
+                else "cpm " + name.split("_")[-1]
+            lab = f"{who} {level}: K_T {100 * res[0][1]:.1f} %" + \
                 (f", K_R {100 * res[0][2]:.1f} %" if kr_ok else "")
             a1.plot(t, c["E1"], label=lab, **kw)
             a3.plot(t, c["E3"], label=lab, **kw)
