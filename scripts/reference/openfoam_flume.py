@@ -34,7 +34,7 @@ stay on a fixed mesh. The paddle's column is meshed with cells twice as long in 
 beyond 0.9 m four times, where only the transmitted wave runs away (it comes back from the end
 wall after the record ends); square cells from -0.9 to 0.9 m. `--run` moves the mesh only until
 1.4 s (the paddle stops at 1.370 s) and goes on from there on a static mesh, which reads the moved
-points: the same flow at a third of the cost per step. (A Laplacian mesh motion with the bed and
+points: the same flow at a sixth of the cost per step. (A Laplacian mesh motion with the bed and
 top sliding in the paddle's column went unstable within 0.35 s in the air where they meet the
 fixed part: session 55.) `--resume` writes nothing and continues a decomposed case from its
 latest written time.
@@ -392,7 +392,7 @@ def run(case, end, paddle, resume=False):
     """interFoam on 2 ranks to `end`. With the paddle, the mesh moves only until STATIC_FROM (the
     paddle is at rest from 1.370 s): the run stops there and goes on from that written time on a
     static mesh (staticFvMesh reads the moved points from the time folder), which is the same
-    flow at a third of the cost per step. `resume`: go on from the latest written time."""
+    flow at a sixth of the cost per step. `resume`: go on from the latest written time."""
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     ctrl = os.path.join(case, "system", "controlDict")
 
