@@ -416,8 +416,10 @@ def run(case, end, paddle, resume=False):
         return
     times = [float(t) for t in os.listdir(os.path.join(case, "processor0")) if re.fullmatch(r"[0-9.eE+-]+", t)]
     latest = max(times) if times else 0.0
-    if latest < STATIC_FROM - 1e-9 and end > STATIC_FROM:
-        stage(STATIC_FROM, False, "log.interFoam")
+    if latest < STATIC_FROM - 1e-9:  # the paddle still moves
+        stage(min(end, STATIC_FROM), False, "log.interFoam")
+        if end <= STATIC_FROM + 1e-9:
+            return
     stage(end, True, "log.interFoam.static")
 
 
