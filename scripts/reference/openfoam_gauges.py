@@ -55,12 +55,10 @@ def largest(t, e, lo, hi):
         return float("nan"), float("nan"), True
     i = int(m[np.argmax(e[m])])
     y, x = float(e[i]), float(t[i])
-    if 0 < i < len(e) - 1:
-        a, b, c = e[i - 1], e[i], e[i + 1]
-        den = a - 2 * b + c
-        if den < 0:
-            s = min(0.5, max(-0.5, 0.5 * (a - c) / den))
-            y, x = float(b - 0.25 * (a - c) * s), float(t[i] + s * (t[i + 1] - t[i]))
+    j = max(i - 1, 0)  # a local maximum there: the vertex of the parabola (extrema)
+    top = [(u, v) for u, v in extrema(t[j:i + 2], e[j:i + 2]) if v >= e[i]]
+    if top:
+        x, y = float(top[0][0]), float(top[0][1])
     tol = 1.5 * (t[1] - t[0])
     return y, x, bool(x - lo < tol or hi - x < tol)
 
