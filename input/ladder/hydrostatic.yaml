@@ -2,7 +2,7 @@
 # rho g (y_top - y) (the top particle row, where p = 0 is imposed: exact to round-off on a
 # lattice) and against rho g (h - y) (the still-water level: first order in L0, the half spacing
 # between the top row and the surface it stands for), and the largest speed after 0.5 s.
-scene: hydrostatic tank, perturbed
+scene: hydrostatic tank, lattice
 domain: {lo: [-0.05, -0.05], hi: [0.85, 0.6]}
 particles: {spacing: 0.02}
 fluid:
