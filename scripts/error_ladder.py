@@ -6,10 +6,11 @@ halves L0) and rank counts, and writes
   OUT/ladder_orders.csv  observed order of each measure between neighbouring levels
   OUT/ladder.png         log-log error against wall time, one panel per case (needs matplotlib)
 
-Cases (inputs under input/ladder/ and input/): hydrostatic (perturbed tank), dambreak (Martin &
+Cases (inputs under input/ladder/ and input/): hydrostatic (lattice tank), dambreak (Martin &
 Moyce), standing_wave (closed tank, linear theory), solitary (Grimshaw's wave in a flat flume),
-breakwater (Ren et al. 2019, K_T and K_R), breakwater_short (the same block in a short flume with
-Grimshaw's wave put in, K_T down to 1.25 mm; not in the default set). A run whose summary.json is already there with the
+breakwater (Ren et al. 2019, K_T and K_R), breakwater_gentle (a solitary wave that does not break
+over a submerged block: K_T and K_R with an observed order), breakwater_short (the paper's block
+in a short flume with Grimshaw's wave put in, K_T down to 1.25 mm; not in the default set). A run whose summary.json is already there with the
 same input and the same cpm binary (sha256) is not run again (--force to redo), so a study can
 be resumed or extended; the rows of the cases not run this time are kept from OUT/ladder.csv (so
 `--cases breakwater` redoes that case and leaves the others' rows as they were).
@@ -308,7 +309,36 @@ class BreakwaterShort(Breakwater):
     cross_keys = ("K_T",)
 
 
-CASES = {c.name: c for c in (Hydrostatic(), DamBreak(), StandingWave(), Solitary(), Breakwater(), BreakwaterShort())}
+class BreakwaterGentle(Breakwater):
+    """A solitary wave that does not break (H/h = 0.2) over a submerged block half the depth high
+    (input/ladder/breakwater_gentle.yaml, session 56): the breakwater case's parts and measures
+    on a flow that can have an observed order at small sizes. The paper's case has none down to
+    2.5 mm in cpm or in OpenFOAM's interFoam (K_T +1.7-1.9 % per halving, docs/validation.md,
+    Wave flume, sessions 54-55). This one has at 20 / 10 / 5 mm (K_T 2.4, K_R 3.6), but at
+    10 / 5 / 2.5 mm K_T's is 0.68 and K_R's change grows (-2.4 %, then -4.7 %; docs/validation.md,
+    Error against run time, session 56)."""
+    name = "breakwater_gentle"
+    yaml = "input/ladder/breakwater_gentle.yaml"
+    levels = [0.01, 0.005, 0.0025]
+    quick = [0.02, 0.01, 0.005]
+    ranks = [2]
+    dt_keys = ("dt",)  # 1 ms at 5 mm, following L0 (Courant 0.22)
+    l0_keys = FLUME_L0_KEYS
+    # The change of K_T and K_R to the next finer level (a three-level order): observed 2.4 and
+    # 3.6 between 20 / 10 and 10 / 5 mm (session 56); first order is what the method gives
+    # elsewhere (hydrostatic, standing wave).
+    expect = {"K_T_vs_finer": 1.0, "K_R_vs_finer": 1.0}
+
+    def measure(self, out, s, L0):
+        r = s["results"]["gauges"]
+        cr = r.get("crests", {})
+        return {"K_T": r.get("K_T", float("nan")), "K_R": r.get("K_R", float("nan")),
+                "E1_crest": cr.get("E1", {}).get("crest_height", float("nan")),
+                "E3_crest": cr.get("E3", {}).get("crest_height", float("nan"))}
+
+
+CASES = {c.name: c for c in (Hydrostatic(), DamBreak(), StandingWave(), Solitary(), Breakwater(), BreakwaterGentle(),
+                             BreakwaterShort())}
 
 
 # ---------------------------------------------------------------------------------------------
@@ -486,7 +516,7 @@ def plot_ladder(rows, ords, path):
     except ImportError:
         print("matplotlib not found: no ladder.png (pip install matplotlib or apt install python3-matplotlib)")
         return
-    skip = {"K_T", "K_R"}  # values, not errors
+    skip = {"K_T", "K_R", "E1_crest", "E3_crest"}  # values, not errors
     names = list(dict.fromkeys(r["case"] for r in rows))
     fig, axes = plt.subplots(1, len(names), figsize=(4.2 * len(names), 3.8), squeeze=False)
     for ax, name in zip(axes[0], names):

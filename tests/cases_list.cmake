@@ -29,6 +29,9 @@ cpm_case(case_order_hydrostatic cases/check_convergence.py --case hydrostatic)
 cpm_case(case_order_dambreak cases/check_convergence.py --case dambreak)
 cpm_case(case_order_standing_wave cases/check_convergence.py --case standing_wave)
 cpm_case(case_order_solitary cases/check_convergence.py --case solitary)
+# K_T and K_R of a wave that does not break over a submerged block at 20 / 10 / 5 mm (~2.5 min):
+# the paper's breaking case has no observed order at any spacing CI can afford (session 56).
+cpm_case(case_order_breakwater cases/check_convergence.py --case breakwater_gentle)
 cpm_case(case_solitary_travel cases/check_solitary_travel.py)
 # scripts/scaling.py (strong and weak scaling tables): its arithmetic, and a tiny real study.
 cpm_case(case_scaling cases/check_scaling.py)
