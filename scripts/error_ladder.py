@@ -256,6 +256,12 @@ class Solitary(Case):
                 "shape": math.sqrt(sum(e * e for e in errs) / len(errs)) if errs else float("nan")}
 
 
+def gauge_crests(r, names=("E1", "E3")):
+    """The crest heights of the incident and transmitted gauges from summary.json's gauges."""
+    cr = r.get("crests", {})
+    return {f"{n}_crest": cr.get(n, {}).get("crest_height", float("nan")) for n in names}
+
+
 class Breakwater(Case):
     name = "breakwater"
     yaml = "input/solitary_coarse.yaml"
@@ -300,11 +306,8 @@ class BreakwaterShort(Breakwater):
 
     def measure(self, out, s, L0):
         r = s["results"]["gauges"]
-        cr = r.get("crests", {})
         return {"K_T": r.get("K_T", float("nan")),
-                "K_T_vs_paper": abs(r.get("K_T", float("nan")) - self.KT) / self.KT,
-                "E1_crest": cr.get("E1", {}).get("crest_height", float("nan")),
-                "E3_crest": cr.get("E3", {}).get("crest_height", float("nan"))}
+                "K_T_vs_paper": abs(r.get("K_T", float("nan")) - self.KT) / self.KT, **gauge_crests(r)}
 
     cross_keys = ("K_T",)
 
@@ -331,10 +334,7 @@ class BreakwaterGentle(Breakwater):
 
     def measure(self, out, s, L0):
         r = s["results"]["gauges"]
-        cr = r.get("crests", {})
-        return {"K_T": r.get("K_T", float("nan")), "K_R": r.get("K_R", float("nan")),
-                "E1_crest": cr.get("E1", {}).get("crest_height", float("nan")),
-                "E3_crest": cr.get("E3", {}).get("crest_height", float("nan"))}
+        return {"K_T": r.get("K_T", float("nan")), "K_R": r.get("K_R", float("nan")), **gauge_crests(r)}
 
 
 CASES = {c.name: c for c in (Hydrostatic(), DamBreak(), StandingWave(), Solitary(), Breakwater(), BreakwaterGentle(),
