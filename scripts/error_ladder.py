@@ -239,8 +239,10 @@ class Solitary(Case):
     quick = [0.02, 0.01, 0.005]
     ranks = [2]
     h, H = 0.1, 0.02
-    # observed 0.91 (crest) and 0.88 (shape) between 10 and 5 mm with the Voronoi density term;
-    # with the PND term both diverged (docs/validation.md)
+    l0_keys = ("beta",)  # beta / L0 fixed, as the flume inputs (session 57)
+    # observed 0.75 (crest) and 1.04 (shape) between 10 and 5 mm (session 57: the columns of the
+    # start hold the wave's water, and the flume inputs' shifting); with the PND density term both
+    # diverged (docs/validation.md)
     expect = {"crest": 0.5, "shape": 0.5}
 
     def measure(self, out, s, L0):
@@ -317,9 +319,10 @@ class BreakwaterGentle(Breakwater):
     (input/ladder/breakwater_gentle.yaml, session 56): the breakwater case's parts and measures
     on a flow that can have an observed order at small sizes. The paper's case has none down to
     2.5 mm in cpm or in OpenFOAM's interFoam (K_T +1.7-1.9 % per halving, docs/validation.md,
-    Wave flume, sessions 54-55). This one has at 20 / 10 / 5 mm (K_T 2.4, K_R 3.6), but at
-    10 / 5 / 2.5 mm K_T's is 0.68 and K_R's change grows (-2.4 %, then -4.7 %; docs/validation.md,
-    Error against run time, session 56)."""
+    Wave flume, sessions 54-55). Since session 57 (a start whose columns hold the wave's water)
+    K_T changes by 7.1 / 3.9 / 2.2 % per halving from 20 to 2.5 mm, three-level orders 0.88 and
+    0.84; K_R by 48 / 5.3 / 4.3 %, orders 3.2 and 0.31 (docs/validation.md, Error against run
+    time)."""
     name = "breakwater_gentle"
     yaml = "input/ladder/breakwater_gentle.yaml"
     levels = [0.01, 0.005, 0.0025]
@@ -327,10 +330,12 @@ class BreakwaterGentle(Breakwater):
     ranks = [2]
     dt_keys = ("dt",)  # 1 ms at 5 mm, following L0 (Courant 0.22)
     l0_keys = FLUME_L0_KEYS
-    # The change of K_T and K_R to the next finer level (a three-level order): observed 2.4 and
-    # 3.6 between 20 / 10 and 10 / 5 mm (session 56); first order is what the method gives
-    # elsewhere (hydrostatic, standing wave).
-    expect = {"K_T_vs_finer": 1.0, "K_R_vs_finer": 1.0}
+    # The change of K_T and K_R to the next finer level (a three-level order) at 20 / 10 / 5 mm:
+    # observed 0.88 and 3.2 (session 57); K_T's is 0.84 at 10 / 5 / 2.5 mm too, a steady first
+    # order (the hydrostatic and standing-wave cases' too). Session 56 asked for 1.0 of K_T where
+    # it measured 2.4, which was the old start's missing water (12 / 7 / 4 % of the wave's at
+    # 20 / 10 / 5 mm) being made good, not the block's flow: 0.68 followed at 10 / 5 / 2.5 mm.
+    expect = {"K_T_vs_finer": 0.7, "K_R_vs_finer": 1.0}
 
     def measure(self, out, s, L0):
         r = s["results"]["gauges"]

@@ -14,9 +14,10 @@
 # 5 mm base (Courant number c dt / L0 = 0.22 at every level). The lattice is exact: the breaking
 # flume inputs are perturbed by 0.02 L0 against rows squeezed under a breaking crest (session 49),
 # which this wave does not make, and a perturbation would add a seed's scatter to the order.
-# Session 56: K_T 78.7 / 93.0 / 95.7 / 97.4 % and K_R 20.9 / 16.1 / 15.7 / 15.0 % at 20 / 10 / 5 /
-# 2.5 mm: orders 2.4 and 3.6 at 20 / 10 / 5 mm, but from 5 to 2.5 mm K_R changes more than from
-# 10 to 5 mm (docs/validation.md, Error against run time).
+# Session 57 (the start's columns hold the wave's water): K_T 84.3 / 90.7 / 94.4 / 96.5 % and
+# K_R 25.5 / 17.3 / 16.4 / 15.7 % at 20 / 10 / 5 / 2.5 mm: K_T at a steady order 0.88 / 0.84,
+# K_R 3.2 then 0.31 (session 56, before the start was mended: K_T 78.7 / 93.0 / 95.7 / 97.4 %,
+# K_R 20.9 / 16.1 / 15.7 / 15.0 %; docs/validation.md, Error against run time).
 scene: gentle solitary wave over a submerged block
 domain: {lo: [-0.05, -0.05], hi: [3.55, 0.3]}
 particles: {spacing: 0.005}

@@ -1,5 +1,6 @@
 #include "cpm/scene/initial_waves.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace cpm {
@@ -38,6 +39,35 @@ Real GrimshawSolitary::v(Real X, Real y) const {
     sum += (k == 0 || k == n ? 1 : (k % 2 ? 4 : 2)) * dudx;
   }
   return -sum * dy / 3;
+}
+
+WaveColumns wave_columns(Real lo, Real hi, Real depth, Real L0, const std::function<Real(Real)>& eta) {
+  WaveColumns c;
+  Real x = lo;
+  for (;;) {
+    Real dx = L0, col = depth;
+    int ny = 1;
+    for (int it = 0; it < 6; ++it) {  // width from the height at the column's centre
+      col = depth + eta(x + 0.5 * dx);
+      ny = std::max(1, (int)std::lround(col / L0));
+      dx = L0 * L0 * ny / col;
+    }
+    // The last column is the one whose far edge lies nearest hi.
+    if (!c.x.empty() && x + dx - hi > hi - x) break;
+    c.x.push_back(x + 0.5 * dx);
+    c.dx.push_back(dx);
+    c.dy.push_back(col / ny);
+    c.ny.push_back(ny);
+    x += dx;
+    if (x >= hi) break;
+  }
+  const Real s = (hi - lo) / (x - lo);
+  for (size_t i = 0; i < c.x.size(); ++i) {
+    c.x[i] = lo + (c.x[i] - lo) * s;
+    c.dx[i] *= s;
+    c.dy[i] = (depth + eta(c.x[i])) / c.ny[i];  // the top at the wave where the column now stands
+  }
+  return c;
 }
 
 Real CosineSurface::k() const { return 2 * M_PI / wavelength; }

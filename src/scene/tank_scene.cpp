@@ -294,17 +294,23 @@ std::unique_ptr<Simulation> build_scene(Config& cfg, MPI_Comm comm, const std::s
   std::int64_t gid = 0;
   std::vector<Real> vs;  // initial velocities of the kept particles
   for (auto& b : blocks) {
-    const int nx = (int)std::lround((b.hi[0] - b.lo[0]) / L0), ny0 = (int)std::lround((b.hi[1] - b.lo[1]) / L0);
-    // A column of a block with an initial wave holds round(height / L0) particles, evenly spread
-    // over the local water height (spacing within L0 / (2 height) of L0); other blocks are the
-    // plain lattice. Every rank walks the same loops, so the ids do not depend on the rank count.
+    int nx = (int)std::lround((b.hi[0] - b.lo[0]) / L0);
+    const int ny0 = (int)std::lround((b.hi[1] - b.lo[1]) / L0);
+    // A block with an initial wave is built column by column (wave_columns): round(height / L0)
+    // particles evenly spread over the local water height, each column as wide as makes every
+    // particle's cell L0^2, so the columns hold the wave's water and sit at the rest density;
+    // other blocks are the plain lattice. Every rank walks the same loops, so the ids do not
+    // depend on the rank count.
     const bool still = b.init != Block::Init::Solitary;
-    std::vector<int> ny(nx);
-    std::vector<Real> dy(nx);
-    for (int i = 0; i < nx; ++i) {
-      const Real col = b.hi[1] - b.lo[1] + b.eta(b.lo[0] + (i + 0.5) * L0);
-      ny[i] = still ? ny0 : std::max(1, (int)std::lround(col / L0));
-      dy[i] = still ? L0 : col / ny[i];
+    std::vector<int> ny(nx, ny0);
+    std::vector<Real> dy(nx, L0), cx(nx);
+    for (int i = 0; i < nx; ++i) cx[i] = b.lo[0] + (i + 0.5) * L0;
+    if (!still) {
+      WaveColumns wc = wave_columns(b.lo[0], b.hi[0], b.hi[1] - b.lo[1], L0, [&](Real x) { return b.eta(x); });
+      nx = (int)wc.x.size();
+      ny = wc.ny;
+      dy = wc.dy;
+      cx = wc.x;
     }
     // Lattice blocks number row by row, a solitary-wave block column by column.
     const int n_outer = still ? ny0 : nx;
@@ -312,7 +318,7 @@ std::unique_ptr<Simulation> build_scene(Config& cfg, MPI_Comm comm, const std::s
       for (int in = 0, n_in = still ? nx : ny[o]; in < n_in; ++in, ++gid) {
         const int i = still ? in : o, j = still ? o : in;
         if (gid % size != rank) continue;
-        Real x = b.lo[0] + (i + 0.5) * L0, y = b.lo[1] + (j + 0.5) * dy[i];
+        Real x = cx[i], y = b.lo[1] + (j + 0.5) * dy[i];
         Real pt[2] = {x, y};
         bool excluded = false;
         for (auto& part : sim->parts()) excluded = excluded || part->excludes_fluid(pt);

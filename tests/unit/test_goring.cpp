@@ -91,3 +91,39 @@ TEST(Grimshaw, VerticalVelocityFromContinuity) {
   const double div = (w.u(X + e, y) - w.u(X - e, y)) / (2 * e) + (w.v(X, y + e) - w.v(X, y - e)) / (2 * e);
   EXPECT_NEAR(div, 0.0, 1e-6);
 }
+
+// The particle columns of a block whose top is Grimshaw's wave (fluid[].initial: solitary):
+// contiguous from lo to hi, every cell at the rest area L0^2, every column topped by the wave and
+// holding the water over it, so the block holds the wave's volume to half a cell; the plain
+// lattice (round(height / L0) particles per column of width L0) falls short by the tails below
+// L0 / 2 (4 % of the wave at L0 = 5 mm), which this test measures too so that it can fail.
+TEST(Grimshaw, WaveColumnsHoldTheWave) {
+  const double h = 0.1, H = 0.02, lo = 0.0, hi = 3.0, x0 = 1.0;
+  GrimshawSolitary w(h, H, 9.81);
+  auto eta = [&](double x) { return w.eta(x - x0); };
+  double wave = 0;  // the wave's volume per unit width
+  const int n = 300000;
+  for (int k = 0; k < n; ++k) wave += eta(lo + (k + 0.5) * (hi - lo) / n) * (hi - lo) / n;
+  for (double L0 : {0.02, 0.01, 0.005, 0.0025}) {
+    WaveColumns c = wave_columns(lo, hi, h, L0, eta);
+    ASSERT_GT(c.x.size(), 10u);
+    EXPECT_NEAR(c.x.front() - 0.5 * c.dx.front(), lo, 1e-12);
+    EXPECT_NEAR(c.x.back() + 0.5 * c.dx.back(), hi, 1e-12);
+    double held = 0, plain = 0, cells = 0;
+    for (size_t i = 0; i < c.x.size(); ++i) {
+      if (i > 0) EXPECT_NEAR(c.x[i - 1] + 0.5 * c.dx[i - 1], c.x[i] - 0.5 * c.dx[i], 1e-12);
+      EXPECT_NEAR(c.dx[i] * c.dy[i], L0 * L0, L0 * L0 * L0 / (hi - lo)) << "L0 " << L0 << " column " << i;
+      EXPECT_NEAR(c.ny[i] * c.dy[i], h + eta(c.x[i]), 1e-12);
+      EXPECT_EQ(c.ny[i], (int)std::lround((h + eta(c.x[i])) / L0));
+      held += c.ny[i] * L0 * L0;
+      cells += c.ny[i] * c.dx[i] * c.dy[i];
+    }
+    const int nx = (int)std::lround((hi - lo) / L0);
+    for (int i = 0; i < nx; ++i) plain += std::lround((h + eta(lo + (i + 0.5) * L0)) / L0) * L0 * L0;
+    // The cells cover the water (the midpoint rule on each column), and the particles' rest
+    // volume differs from it by the scale to [lo, hi]: at most half a still-water column.
+    EXPECT_NEAR(cells - h * (hi - lo), wave, 1e-4 * wave) << "L0 " << L0;
+    EXPECT_NEAR(held - h * (hi - lo), wave, 0.5 * h * L0) << "L0 " << L0;
+    EXPECT_LT(plain - h * (hi - lo), wave - 0.01 * wave) << "L0 " << L0;  // the plain lattice's loss
+  }
+}

@@ -1,4 +1,7 @@
 #pragma once
+#include <functional>
+#include <vector>
+
 #include "cpm/core/types.hpp"
 
 namespace cpm {
@@ -25,6 +28,24 @@ class GrimshawSolitary {
  private:
   Real h_, eps_, g_, alpha_, c_;
 };
+
+// The particle columns of a water block [lo, hi] in x, `depth` deep, whose top is the wave
+// depth + eta(x), every particle at the rest area L0^2 (density ratio 1) and every column holding
+// exactly its share of the water. Column i (centre x[i], width dx[i]) holds ny[i] =
+// round(col / L0) particles spaced dy[i] = col / ny[i] over its water height col = depth +
+// eta(x[i]), so its top is the wave's; its width is L0^2 / dy[i], so each particle's cell
+// dx[i] dy[i] is L0^2. Marched from lo (a fixed point on each width: the height is read at the
+// column's own centre), then scaled in x to end at hi (the scale differs from 1 by at most
+// L0 / (2 (hi - lo))) and each dy[i] taken at the column's final centre. A column where the wave is below L0 / 2 is narrower than L0 (it holds
+// depth / L0 particles over depth + eta) rather than short of the wave's water, which the plain
+// lattice of round(col / L0) particles over a width of L0 was: at the solitary ladder's
+// H / h = 0.2 it lost 4.1 % of the wave's volume at L0 = 5 mm and 1.8 % at 2.5 mm (the tails
+// below L0 / 2), and the density term then pulled the columns down to the particles' volume.
+struct WaveColumns {
+  std::vector<Real> x, dx, dy;
+  std::vector<int> ny;
+};
+WaveColumns wave_columns(Real lo, Real hi, Real depth, Real L0, const std::function<Real(Real)>& eta);
 
 // Linear standing wave in depth h: eta = a cos(k (x - x0)) sin(w t), k = 2 pi / wavelength,
 // w^2 = g k tanh(k h); its velocity at t = 0 (flat surface), y above the bed:
