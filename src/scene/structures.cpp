@@ -100,6 +100,12 @@ class Structures : public Part {
         }
       }
     }
+    bool collision = false;
+    for (auto& n : sim.part_names()) collision = collision || n == "collision";
+    if (!collision)
+      log_info("cpm: warning: parts.structures without parts.collision: particles squeezed at a block's toes can "
+               "be shot out (a gentle solitary wave over a block at 5 mm failed at t = 1.10-1.55 s without it "
+               "and completed with it; docs/input.md, parts.structures)");
     return kPostPosition | kHidesFixed;
   }
   // Fluid particles found inside a rectangle are counted and moved to min_dist outside the
