@@ -36,8 +36,9 @@ class GrimshawSolitary {
 // eta(x[i]), so its top is the wave's; its width is L0^2 / dy[i], so each particle's cell
 // dx[i] dy[i] is L0^2. Marched from lo (a fixed point on each width: the height is read at the
 // column's own centre), then scaled in x to end at hi (the scale differs from 1 by at most
-// L0 / (2 (hi - lo))) and each dy[i] taken at the column's final centre. A column where the wave is below L0 / 2 is narrower than L0 (it holds
-// depth / L0 particles over depth + eta) rather than short of the wave's water, which the plain
+// L0 / (2 (hi - lo))) and each dy[i] taken at the column's final centre. A column where the
+// wave is below L0 / 2 is narrower than L0 (it holds depth / L0 particles over depth + eta)
+// rather than short of the wave's water, which the plain
 // lattice of round(col / L0) particles over a width of L0 was: at the solitary ladder's
 // H / h = 0.2 it lost 4.1 % of the wave's volume at L0 = 5 mm and 1.8 % at 2.5 mm (the tails
 // below L0 / 2), and the density term then pulled the columns down to the particles' volume.
