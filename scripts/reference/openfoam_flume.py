@@ -39,7 +39,13 @@ top sliding in the paddle's column went unstable within 0.35 s in the air where 
 fixed part: session 55.) `--resume` writes nothing and continues a decomposed case from its
 latest written time.
 
-All: walls no-slip; water 0.14 m deep, air above to y = 0.30 m (open top, total pressure 0); the
+`--flume gentle` (input/ladder/breakwater_gentle.yaml, session 58): Grimshaw's H = 0.02 m on
+h = 0.1 m, crest at x = 1.0 m, in a flume from 0 to 3.5 m, over a block 0.1 m wide and 0.05 m high
+at x = 2.0 m; gauges E1 / E3 at 1.5 / 2.6 m; end 2.1 s; K_R's window 0.7-1.6 s after the E1 crest
+(the cpm input's). Square cells everywhere. `--gauges NAME=X ...` adds gauges (any flume). The
+case folder gets a flume.json (depth, gauges, window) that openfoam_gauges.py reads.
+
+All (but `gentle`, above): walls no-slip; water 0.14 m deep, air above to y = 0.30 m (open top, total pressure 0); the
 block 0.02 m wide and 0.10 m high at x = 0 is cut out of the mesh (no-slip). Water rho 1000,
 nu 1e-6; air rho 1, nu 1.48e-5; no surface tension (cpm has none); gravity 9.81. Schemes as
 interFoam's laminar damBreak tutorial (Euler, linearUpwind for U, vanLeer + MULES for alpha),
@@ -50,6 +56,7 @@ interpolation, four samples per cell) every 0.0025 s of simulated time, as cpm's
 i.e. nu_t = nu at the start; wall functions). `--run` runs blockMesh's result through decomposePar
 and `mpirun -n 2 interFoam -parallel` (decomposed in x into two halves of equal cell count)."""
 import argparse
+import json
 import math
 import os
 import re
@@ -62,8 +69,16 @@ H, h, g, X_CREST = 0.07, 0.14, 9.81, -1.2
 # and whether the left wall is the paddle (else the Grimshaw start).
 FLUMES = {"short": ([-1.9, 0.0, 0.02, 0.8], [1, 1, 1], 1.2, False),
           "long": ([-2.6, -1.9, 0.0, 0.02, 0.9, 1.6], [2, 1, 1, 1, 2], 2.2, False),
-          "full": ([-2.5, -0.9, 0.0, 0.02, 0.9, 4.0], [2, 1, 1, 1, 4], 3.6, True)}
+          "full": ([-2.5, -0.9, 0.0, 0.02, 0.9, 4.0], [2, 1, 1, 1, 4], 3.6, True),
+          "gentle": ([0.0, 2.0, 2.1, 3.5], [1, 1, 1], 2.1, False)}
 GAUGES = (("E1", -0.657), ("E2", 0.010), ("E3", 0.357))
+BLOCK = (0.0, 0.02, 0.10)  # x of its seaward face, width, height [m]
+WINDOW = (0.6, 1.6)  # K_R's reflection window [s] after the E1 crest (the cpm input's)
+# The paper's wave and block (above) in all flumes but `gentle`: input/ladder/breakwater_gentle.yaml,
+# Grimshaw's H = 0.02 m on h = 0.1 m (crest at x = 1.0 m) over a block 0.1 m wide and 0.05 m high
+# at x = 2.0 m, E1 / E3 at x = 1.5 / 2.6 m, end wall at 3.5 m (session 58).
+GENTLE = dict(H=0.02, h=0.1, X_CREST=1.0, GAUGES=(("E1", 1.5), ("E3", 2.6)), BLOCK=(2.0, 0.1, 0.05),
+              WINDOW=(0.7, 1.6))
 
 
 def grimshaw():
@@ -99,14 +114,14 @@ def grimshaw():
 
 class Case:
     """A block-structured 2D flume: columns between xs (cells of spacing * factor in x), rows
-    [0, 0.10, ytop] (cells of spacing in y), the breakwater's column left out of the lower row."""
+    [0, block height, ytop] (cells of spacing in y), the breakwater's column left out of the lower row."""
 
     def __init__(self, path, spacing, ytop, xs, factors):
-        self.path, self.D, self.xs, self.ys = path, spacing, xs, [0.0, 0.10, ytop]
+        self.path, self.D, self.xs, self.ys = path, spacing, xs, [0.0, BLOCK[2], ytop]
         self.nx = [max(1, round((xs[i + 1] - xs[i]) / (spacing * f))) for i, f in enumerate(factors)]
         self.dx = [(xs[i + 1] - xs[i]) / n for i, n in enumerate(self.nx)]
         self.ny = [round((self.ys[j + 1] - self.ys[j]) / spacing) for j in range(2)]
-        self.ib = xs.index(0.0)  # the breakwater's column
+        self.ib = xs.index(BLOCK[0])  # the breakwater's column
         cols = range(len(xs) - 1)
         self.blocks = [(i, 0) for i in cols if i != self.ib] + [(i, 1) for i in cols]
         for d in ("system", "constant", "0"):
@@ -270,22 +285,30 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("case", help="case folder to write")
     ap.add_argument("spacing", type=float, help="cell size [m] (0.005, 0.0025, ...)")
-    ap.add_argument("--flume", default="short", choices=sorted(FLUMES), help="short (default), long (the reflection window too) or full (the paper's flume and paddle)")
-    ap.add_argument("--end", type=float, help="end time [s] (default: short 1.2, long 2.2, full 3.6)")
+    ap.add_argument("--flume", default="short", choices=sorted(FLUMES), help="short (default), long (the reflection window too), full (the paper's flume and paddle) or gentle (input/ladder/breakwater_gentle.yaml)")
+    ap.add_argument("--end", type=float, help="end time [s] (default: short 1.2, long 2.2, full 3.6, gentle 2.1)")
     ap.add_argument("--model", default="laminar", choices=["laminar", "kOmegaSST"])
     ap.add_argument("--ytop", type=float, default=0.30, help="top of the air [m]")
     ap.add_argument("--max-co", type=float, default=0.25, help="maxCo and maxAlphaCo")
+    ap.add_argument("--gauges", nargs="*", default=[], metavar="NAME=X", help="more gauges (x in m)")
     ap.add_argument("--run", action="store_true", help="decompose and run interFoam on 2 ranks")
     ap.add_argument("--resume", action="store_true",
                     help="write nothing: continue CASE's decomposed run from its latest time to the end")
     a = ap.parse_args()
     os.environ.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
     xs, factors, end, paddle = FLUMES[a.flume]
+    if a.flume == "gentle":
+        globals().update(GENTLE)
+    if a.gauges:  # more gauges, name=x (m)
+        globals()["GAUGES"] = tuple(GAUGES) + tuple((g.split("=")[0], float(g.split("=")[1])) for g in a.gauges)
     a.end = end if a.end is None else a.end
     if a.resume:
         run(a.case, a.end, paddle, resume=True)
         return
     c = Case(a.case, a.spacing, a.ytop, xs, factors)
+    # What openfoam_gauges.py needs to read the gauges as cpm's gauges part does.
+    with open(os.path.join(a.case, "flume.json"), "w") as f:
+        json.dump({"flume": a.flume, "h": h, "gauges": dict(GAUGES), "reflection_window": list(WINDOW)}, f)
     D = a.spacing
     patches = c.patches()
     c.block_mesh()
@@ -381,7 +404,7 @@ sigma 0;
         c.write("0/omega", "volScalarField", f"dimensions [0 0 -1 0 0 0 0];\ninternalField uniform {rans[1]!r};\n" + boundary("omega", rans, patches, paddle))
         c.write("0/nut", "volScalarField", "dimensions [0 2 -1 0 0 0 0];\ninternalField uniform 0;\n" + boundary("nut", rans, patches, paddle))
     print(f"{a.case}: {a.flume} flume, {n} cells of {D} m (x: {' / '.join(f'{d:g}' for d in c.dx)} m), "
-          f"water {np.sum(alpha * cw) * D:.6f} m^2 per m (still water {h * (xs[-1] - xs[0]) - 0.02 * 0.10:.6f} m^2"
+          f"water {np.sum(alpha * cw) * D:.6f} m^2 per m (still water {h * (xs[-1] - xs[0]) - BLOCK[1] * BLOCK[2]:.6f} m^2"
           f"{'' if paddle else ' and the wave'})")
     if a.run:
         subprocess.run(["decomposePar", "-force"], cwd=a.case, check=True, stdout=open(os.path.join(a.case, "log.decomposePar"), "w"))

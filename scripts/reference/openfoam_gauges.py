@@ -7,7 +7,8 @@ and the plots read it as they read a cpm run (docs/validation.md, Wave flume, se
 
 eta at a gauge is the water column under it less the still-water depth: the sum of alpha over the
 line's samples times their spacing, plus the height of the line's lowest wet point (the bed, or
-the block's top at E2), minus h = 0.14 m. On a single-valued surface this is cpm's eta (the top
+the block's top at E2), minus h = 0.14 m (the depth, gauges and reflection window of the case's
+flume.json where openfoam_flume.py wrote one: `--flume gentle`, `--gauges`). On a single-valued surface this is cpm's eta (the top
 of the water); under an overturning jet it leaves out the air below the jet. Crests as cpm's
 gauges part (src/scene/gauges.cpp): the largest sample refined by a parabola through it and its
 neighbours; the incident crest is E1's over the record, the transmitted one E3's after it,
@@ -26,6 +27,17 @@ from error_ladder import extrema  # noqa: E402
 
 H_STILL = 0.14
 GAUGES = {"E1": -0.657, "E2": 0.010, "E3": 0.357}
+REFLECTION_WINDOW = (0.6, 1.6)  # [s] after the E1 crest, as the cpm inputs
+
+
+def read_flume(case):
+    """The still-water depth, gauges and reflection window of a case that openfoam_flume.py wrote
+    with its flume.json (session 58, --flume gentle); the paper's for the older cases without."""
+    global H_STILL, GAUGES, REFLECTION_WINDOW
+    path = os.path.join(case, "flume.json")
+    if os.path.exists(path):
+        f = json.load(open(path))
+        H_STILL, GAUGES, REFLECTION_WINDOW = f["h"], f["gauges"], tuple(f["reflection_window"])
 
 
 def series(case):
@@ -43,8 +55,6 @@ def series(case):
         rows.append(row)
     return np.array(rows)
 
-
-REFLECTION_WINDOW = (0.6, 1.6)  # [s] after the E1 crest, as the cpm inputs
 
 
 def largest(t, e, lo, hi):
@@ -80,6 +90,7 @@ def main():
     if len(sys.argv) != 3:
         sys.exit(__doc__)
     case, out = sys.argv[1], sys.argv[2]
+    read_flume(case)
     A = series(case)
     t = A[:, 0]
     os.makedirs(out, exist_ok=True)
@@ -89,7 +100,10 @@ def main():
         for r in A:
             f.write(f"{r[0]:.9f}," + ",".join(f"{v:.6e}" for v in r[1:]) + "\n")
     h1, t1 = crest(t, A[:, 1], -1.0)
-    c = {"E1": (h1, t1), "E2": crest(t, A[:, 2], t1), "E3": crest(t, A[:, 3], t1)}
+    c = {"E1": (h1, t1)}
+    for k, name in enumerate(GAUGES):
+        if name != "E1":
+            c[name] = crest(t, A[:, 1 + k], t1)
     res = {"crests": {n: {"crest_height": v[0], "crest_time": v[1], "x": GAUGES[n]} for n, v in c.items()},
            "incident": "E1", "transmitted": "E3", "time_origin": t1, "H_incident": h1,
            "H_transmitted": c["E3"][0], "K_T": c["E3"][0] / h1, "K_R": None, "H_reflected": None}
@@ -108,7 +122,7 @@ def main():
               open(os.path.join(out, "summary.json"), "w"), indent=1)
     with open(os.path.join(out, "used_config.yaml"), "w") as f:
         f.write(f"parts:\n  gauges:\n    still_water_level: {H_STILL}\n"
-                "    transmission: {incident: E1, transmitted: E3, reflection_window: [0.6, 1.6]}\n")
+                f"    transmission: {{incident: E1, transmitted: E3, reflection_window: [{REFLECTION_WINDOW[0]}, {REFLECTION_WINDOW[1]}]}}\n")
     if res["transmission_incomplete"]:
         print(f"{case}: the record (to {t[-1]:.3f} s) ends before the transmitted crest has passed E3: no K_T")
         return

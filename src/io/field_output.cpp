@@ -20,6 +20,9 @@ namespace cpm {
 namespace {
 const std::vector<std::string> kFieldNames = {"position", "velocity", "pressure", "vorticity",
                                               "free_surface", "kind", "global_id", "rank"};
+// Written only when asked for by name: why a particle has p = 0 (0 interior, 1 arc method, 2 WLS
+// fallback, 3 PND ratio, 4 angular gap, 5 surface sheet; Simulation::surface_reason).
+const std::vector<std::string> kExtraFields = {"surface_reason"};
 // Written only where a part stores them: the eddy viscosity of parts.viscosity's closures, and
 // the k-epsilon closure's k [m^2/s^2] and eps [m^2/s^3].
 const std::vector<std::string> kPartFields = {"eddy_viscosity", "tke", "dissipation"};
@@ -31,6 +34,7 @@ class FieldOutput : public Part {
     interval_ = cfg.require_double("interval", 1e-9, 1e9);
     std::vector<std::string> allowed = kFieldNames;
     allowed.insert(allowed.end(), kPartFields.begin(), kPartFields.end());
+    allowed.insert(allowed.end(), kExtraFields.begin(), kExtraFields.end());
     names_defaulted_ = !cfg.has("names");
     names_ = cfg.get_string_list("names", kFieldNames, allowed);
     file_ = cfg.file();
@@ -117,6 +121,14 @@ class FieldOutput : public Part {
       if (name == "pressure") f.write("pressure", ps.real(sim.h_pressure), n, 1);
       if (name == "free_surface") f.write("free_surface", ps.integer(sim.h_surface), n);
       if (name == "kind") f.write("kind", ps.integer(ps.kind), n);
+      if (name == "surface_reason") {
+        // Before the first step (or when the particles have moved ranks since) there is none: 0.
+        const std::vector<char>& why = sim.surface_reason();
+        std::vector<std::int64_t> r(n, 0);
+        if ((long)why.size() == n)
+          for (long i = 0; i < n; ++i) r[i] = why[i];
+        f.write("surface_reason", r.data(), n);
+      }
       if (h_part_.count(name)) f.write(name, ps.real(h_part_[name]), n, 1);
       if (name == "global_id") f.write("global_id", ps.integer(ps.gid), n);
       if (name == "rank") {
@@ -175,7 +187,8 @@ class FieldOutput : public Part {
       for (auto& name : names_) {
         if (name == "position") continue;
         const bool vec = name == "velocity";
-        const bool integer = name == "free_surface" || name == "kind" || name == "global_id" || name == "rank";
+        const bool integer = name == "free_surface" || name == "kind" || name == "global_id" || name == "rank" ||
+                             name == "surface_reason";
         x << "    <Attribute Name=\"" << name << "\" AttributeType=\"" << (vec ? "Vector" : "Scalar")
           << "\" Center=\"Node\">\n     <DataItem Dimensions=\"" << N << (vec ? " 3" : "") << "\" NumberType=\""
           << (integer ? "Int" : "Float") << "\" Precision=\"8\" Format=\"HDF\">" << h5 << ":/" << name

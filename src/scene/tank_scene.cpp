@@ -128,7 +128,14 @@ StepParams read_params(Config& cfg, Real L0) {
   p.pnd_term = nc.get_string("pnd_term", "position", {"position", "pressure"}) == "position"
                    ? StepParams::PndTerm::Position : StepParams::PndTerm::Pressure;
   p.clamp_negative_pressure = nc.get_bool("clamp_negative_pressure", true);
-  p.find_enclosed_voids = nc.get_string("enclosed_voids", "surface", {"surface", "report"}) == "report";
+  {
+    const std::string ev = nc.get_string("enclosed_voids", "surface", {"surface", "report", "interior"});
+    p.find_enclosed_voids = ev != "surface";
+    p.enclosed_voids_interior = ev == "interior";
+    if (nc.has("enclosed_void_max_area") && !p.enclosed_voids_interior)
+      nc.fail("enclosed_void_max_area", "is used only with enclosed_voids: interior");
+    p.enclosed_void_max_area = nc.get_double("enclosed_void_max_area", 1.0, 0.01, 100.0);
+  }
   p.first_order_surface_gradient =
       nc.get_string("surface_gradient", "first", {"first", "second"}) == "first";
   p.wall_min_distance = nc.get_double("wall_min_distance", 0.25, 0.0, 0.5) * p.L0;

@@ -276,8 +276,26 @@ void Simulation::evaluate_at_current_positions() {
     const int n = ps_.n_local();
     std::vector<char> cand((size_t)n, 0);
     for (int i = 0; i < n; ++i) cand[i] = surface_[i] && !st_.fallback[i] && kind[i] == (int)Kind::Fluid;
-    stats_.void_cells = voids_->find(comm_, n, ps_.real(ps_.pos), walls_.planes(), p_.L0, p_.re, cand, enclosed_);
-    for (int i = 0; i < n; ++i) loc[3] += enclosed_[i];
+    EnclosedVoids::Options opt;
+    if (p_.enclosed_voids_interior) opt.cell = 0.25, opt.small_area = p_.enclosed_void_max_area;
+    stats_.void_cells = voids_->find(comm_, n, ps_.real(ps_.pos), walls_.planes(), p_.L0, p_.re, cand, enclosed_, opt);
+    for (int i = 0; i < n; ++i) loc[3] += enclosed_[i] != 0;
+    // cpm.enclosed_voids: interior. The rim of a small hole (a few particles' size, opened by the
+    // disorder of the water beside a structure) is solved as interior: at p = 0 it drained the
+    // pressure around it (q down by 200-900 Pa on dozens of particles in the gentle breakwater's
+    // lee at 10 mm, session 58). A large hole (a vortex core, the crest's separation bubble) stays
+    // at p = 0: solved as interior, its rims' one-sided Laplacian failed (session 16).
+    if (p_.enclosed_voids_interior)
+      for (int i = 0; i < n; ++i) {
+        if (enclosed_[i] != 2) continue;
+        surface_[i] = 0;
+        sf[i] = 0;
+        surface_reason_[i] = 0;
+        normal_[(size_t)i * kDim] = normal_[(size_t)i * kDim + 1] = 0;
+        --loc[0];
+        ++loc[2];
+        vol += std::fabs(pnd_[i] - n0_) / n0_;
+      }
   }
   long glob[4];
   MPI_Allreduce(loc, glob, 4, MPI_LONG, MPI_SUM, comm_);

@@ -1,4 +1,4 @@
-# expect: key 'cpm.enclosed_voids': unknown value 'fill' (allowed: surface, report)
+# expect: key 'cpm.enclosed_voids': unknown value 'fill' (allowed: surface, report, interior)
 scene: small tank
 domain: {lo: [-0.05, -0.05], hi: [0.45, 0.4]}
 particles: {spacing: 0.01}

@@ -1,8 +1,10 @@
-// EnclosedVoids (cpm.enclosed_voids: close): a lattice block on a bed between two walls with a
+// EnclosedVoids (cpm.enclosed_voids: report / interior): a lattice block on a bed between two walls with a
 // round hole inside it, a half-round hole on the bed, and a slot open to the air. Only the rim of
 // the inner hole borders an enclosed void; the hole on the bed counts as open (a void against a
-// wall), and the slot's sides, the top row and the particles far from any void do not either. The particles are dealt to the ranks round-robin (no spatial order), so the
-// answer must not depend on the rank count (run at 1, 2 and 4 ranks).
+// wall), and the slot's sides, the top row and the particles far from any void do not either.
+// With small_area (interior), two holes of four particles, one on the bed, are small, the big inner
+// hole large. The particles are dealt to the ranks round-robin (no spatial order), so the answer
+// must not depend on the rank count (run at 1, 2 and 4 ranks).
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -47,7 +49,7 @@ MirrorPlanes flume_walls() {
 
 // Runs find() on this rank's share (global ids k with k % size == rank) with every particle a
 // candidate, and gathers the flags by global id on every rank.
-std::vector<int> enclosed_flags(const Block& b, long& voids) {
+std::vector<int> enclosed_flags(const Block& b, long& voids, const EnclosedVoids::Options& opt = {}) {
   int rank, size;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
@@ -61,7 +63,7 @@ std::vector<int> enclosed_flags(const Block& b, long& voids) {
   const int n = (int)gid.size();
   std::vector<char> cand((size_t)n, 1), enc;
   EnclosedVoids ev;
-  voids = ev.find(MPI_COMM_WORLD, n, x.data(), flume_walls(), L0, kRe, cand, enc);
+  voids = ev.find(MPI_COMM_WORLD, n, x.data(), flume_walls(), L0, kRe, cand, enc, opt);
   std::vector<int> loc(b.n(), 0), glob(b.n(), 0);
   for (int i = 0; i < n; ++i) loc[gid[i]] = enc[i];
   MPI_Allreduce(loc.data(), glob.data(), b.n(), MPI_INT, MPI_SUM, MPI_COMM_WORLD);
@@ -131,5 +133,54 @@ TEST(EnclosedVoids, OpenHoleIsNotEnclosed) {
   for (int k = 0; k < b.n(); ++k) {
     const double* p = &b.pos[2 * k];
     EXPECT_EQ(enc[k], 0) << "particle at " << p[0] << ", " << p[1];
+  }
+}
+
+TEST(EnclosedVoids, SmallHolesAgainstTheBedToo) {
+  // cpm.enclosed_voids: interior (Options: cells of L0/4, small_area): the block above with two
+  // holes of four particles each opened by disorder, one inside and one on the bed. Both are small
+  // (enclosed = 2), the one on the bed too; the inner hole of radius 2.5 L0 is large (1, it stays
+  // at p = 0) and the large hole on the bed is open (0), as without small_area.
+  const double small_in[2] = {0.36, 0.06}, small_bed[2] = {0.12, 0.0};
+  Block b0;
+  Block b;
+  b.pos.clear();
+  for (int k = 0; k < b0.n(); ++k) {
+    const double* p = &b0.pos[2 * k];
+    if (dist(p, small_in) < 0.75 * L0 || dist(p, small_bed) < 0.75 * L0) continue;
+    b.pos.push_back(p[0]);
+    b.pos.push_back(p[1]);
+  }
+  ASSERT_EQ(b.n(), b0.n() - 6);  // four inside, two on the bed (a half hole)
+  EnclosedVoids::Options opt;
+  opt.cell = 0.25;
+  opt.small_area = 3.0;
+  long voids = -1;
+  const std::vector<int> enc = enclosed_flags(b, voids, opt);
+  int in_rim = 0, bed_rim = 0;
+  for (int k = 0; k < b.n(); ++k) {
+    const double* p = &b.pos[2 * k];
+    const double dh = dist(p, hole), db = dist(p, bed_hole);
+    if (dist(p, small_in) < 1.7 * L0) {  // the first ring round the small hole (8 particles)
+      EXPECT_EQ(enc[k], 2) << "rim of the small inner hole at " << p[0] << ", " << p[1];
+      in_rim += enc[k] == 2;
+    } else if (dist(p, small_bed) < 1.7 * L0) {
+      EXPECT_EQ(enc[k], 2) << "rim of the small hole on the bed at " << p[0] << ", " << p[1];
+      bed_rim += enc[k] == 2;
+    } else if (dh < r_hole + 0.3 * L0) {
+      EXPECT_EQ(enc[k], 1) << "rim of the large inner hole at " << p[0] << ", " << p[1];
+    } else if (db < r_hole + 0.3 * L0) {
+      EXPECT_EQ(enc[k], 0) << "rim of the large hole on the bed at " << p[0] << ", " << p[1];
+    } else if (dh > r_hole + 2.5 * L0 && dist(p, small_in) > 2.5 * L0 && dist(p, small_bed) > 2.5 * L0) {
+      EXPECT_EQ(enc[k], 0) << "particle at " << p[0] << ", " << p[1];
+    }
+  }
+  EXPECT_GE(in_rim, 8);
+  EXPECT_GE(bed_rim, 4);
+  // Without small_area the hole on the bed is open, the inner one enclosed (1), as before.
+  const std::vector<int> plain = enclosed_flags(b, voids);
+  for (int k = 0; k < b.n(); ++k) {
+    const double* p = &b.pos[2 * k];
+    if (dist(p, small_bed) < 1.7 * L0) EXPECT_EQ(plain[k], 0) << p[0] << ", " << p[1];
   }
 }

@@ -38,12 +38,22 @@ class EnclosedVoids {
  public:
   // n: owned particles (positions x); candidate[i] != 0: test particle i; enclosed[i] gets 1
   // where it borders only enclosed voids. Returns the global number of enclosed-void cells.
+  struct Options {
+    double cell = 0.5;        // [L0] side of the occupancy grid's cells
+    double small_area = 0.0;  // [L0^2] > 0: a void of at most this area is "small" (enclosed = 2),
+                              // also against a wall; a larger one against a wall is open (as with 0)
+  };
   long find(MPI_Comm comm, int n, const Real* x, const MirrorPlanes& planes, Real L0, Real reach,
-            const std::vector<char>& candidate, std::vector<char>& enclosed);
+            const std::vector<char>& candidate, std::vector<char>& enclosed, const Options& opt);
+  long find(MPI_Comm comm, int n, const Real* x, const MirrorPlanes& planes, Real L0, Real reach,
+            const std::vector<char>& candidate, std::vector<char>& enclosed) {
+    return find(comm, n, x, planes, L0, reach, candidate, enclosed, Options{});
+  }
 
  private:
   std::vector<std::uint64_t> bits_, glob_;
   std::vector<std::int8_t> state_;  // 0 occupied, 1 void (enclosed), 2 open air, 3 behind a wall
+  std::vector<std::int8_t> small_;  // of a void cell (Options::small_area > 0): 1 small void, 2 large
   std::vector<int> stack_;
 };
 

@@ -55,6 +55,9 @@ struct StepParams {
   // Find and count the holes inside the water that reach neither the atmosphere nor a wall
   // (EnclosedVoids; cpm.enclosed_voids: report). Their rims stay free surface with p = 0.
   bool find_enclosed_voids = false;
+  // cpm.enclosed_voids: interior: the rims are solved as interior particles instead.
+  bool enclosed_voids_interior = false;
+  Real enclosed_void_max_area = 1.0;  // [L0^2] the largest void core solved as interior
   bool first_order_surface_gradient = true;
   Real wall_min_distance = 0;  // [m]
   // Time step: fixed dt, or Courant-limited min(dt_max, courant * L0 / v_max).
