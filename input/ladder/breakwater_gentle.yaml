@@ -18,6 +18,11 @@
 # K_R 25.5 / 17.3 / 16.4 / 15.7 % at 20 / 10 / 5 / 2.5 mm: K_T at a steady order 0.88 / 0.84,
 # K_R 3.2 then 0.31 (session 56, before the start was mended: K_T 78.7 / 93.0 / 95.7 / 97.4 %,
 # K_R 20.9 / 16.1 / 15.7 / 15.0 %; docs/validation.md, Error against run time).
+# Session 58: interFoam on this flume gives K_T 97.35 / 97.36 / 97.83 % and K_R 13.2 / 13.8 / 14.1 %
+# at 10 / 5 / 2.5 mm (scripts/reference/openfoam_flume.py --flume gentle; docs/results/
+# gentle_interfoam_s58). cpm's single runs scatter by 1-3 points at 5 mm (a lattice perturbed by
+# 0.001 L0); `cpm.enclosed_voids: interior` (small holes inside the water solved as water, not
+# held at p = 0) lifts the 5 mm mean of four seeds from 93.8 to 97.3 % (docs/validation.md).
 scene: gentle solitary wave over a submerged block
 domain: {lo: [-0.05, -0.05], hi: [3.55, 0.3]}
 particles: {spacing: 0.005}
