@@ -81,6 +81,12 @@ GENTLE = dict(H=0.02, h=0.1, X_CREST=1.0, GAUGES=(("E1", 1.5), ("E3", 2.6)), BLO
               WINDOW=(0.7, 1.6))
 
 
+def geometry(flume):
+    """The wave, gauges, block and reflection window of a flume (the module's globals in main)."""
+    paper = dict(H=H, h=h, X_CREST=X_CREST, GAUGES=GAUGES, BLOCK=BLOCK, WINDOW=WINDOW)
+    return {**paper, **(GENTLE if flume == "gentle" else {})}
+
+
 def grimshaw():
     """eta(X), u(X, y), v(X, y) of Grimshaw's third-order solitary wave (cpm-numerics.md 7)."""
     e = H / h
@@ -116,12 +122,13 @@ class Case:
     """A block-structured 2D flume: columns between xs (cells of spacing * factor in x), rows
     [0, block height, ytop] (cells of spacing in y), the breakwater's column left out of the lower row."""
 
-    def __init__(self, path, spacing, ytop, xs, factors):
-        self.path, self.D, self.xs, self.ys = path, spacing, xs, [0.0, BLOCK[2], ytop]
+    def __init__(self, path, spacing, ytop, xs, factors, block=None):
+        block = block or BLOCK  # (x of the seaward face, width, height)
+        self.path, self.D, self.xs, self.ys = path, spacing, xs, [0.0, block[2], ytop]
         self.nx = [max(1, round((xs[i + 1] - xs[i]) / (spacing * f))) for i, f in enumerate(factors)]
         self.dx = [(xs[i + 1] - xs[i]) / n for i, n in enumerate(self.nx)]
         self.ny = [round((self.ys[j + 1] - self.ys[j]) / spacing) for j in range(2)]
-        self.ib = xs.index(BLOCK[0])  # the breakwater's column
+        self.ib = xs.index(block[0])  # the breakwater's column
         cols = range(len(xs) - 1)
         self.blocks = [(i, 0) for i in cols if i != self.ib] + [(i, 1) for i in cols]
         for d in ("system", "constant", "0"):
@@ -297,15 +304,14 @@ def main():
     a = ap.parse_args()
     os.environ.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
     xs, factors, end, paddle = FLUMES[a.flume]
-    if a.flume == "gentle":
-        globals().update(GENTLE)
+    globals().update(geometry(a.flume))
     if a.gauges:  # more gauges, name=x (m)
         globals()["GAUGES"] = tuple(GAUGES) + tuple((g.split("=")[0], float(g.split("=")[1])) for g in a.gauges)
     a.end = end if a.end is None else a.end
     if a.resume:
         run(a.case, a.end, paddle, resume=True)
         return
-    c = Case(a.case, a.spacing, a.ytop, xs, factors)
+    c = Case(a.case, a.spacing, a.ytop, xs, factors, BLOCK)
     # What openfoam_gauges.py needs to read the gauges as cpm's gauges part does.
     with open(os.path.join(a.case, "flume.json"), "w") as f:
         json.dump({"flume": a.flume, "h": h, "gauges": dict(GAUGES), "reflection_window": list(WINDOW)}, f)

@@ -12,10 +12,12 @@
 
 namespace cpm {
 
-// 1: free surface; 2: free surface on the rim of an enclosed void (cpm.enclosed_voids: report).
+// 1: free surface; 2: free surface on the rim of an enclosed void (cpm.enclosed_voids: report);
+// a small void's rim that `interior` solves as interior is 0.
 static int surface_code(const Simulation& sim, int i) {
+  if (!sim.surface()[i]) return 0;
   if ((size_t)i < sim.enclosed().size() && sim.enclosed()[i]) return 2;
-  return sim.surface()[i] ? 1 : 0;
+  return 1;
 }
 
 class Snapshots : public Part {

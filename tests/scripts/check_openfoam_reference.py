@@ -8,8 +8,9 @@ is checked on cases whose answer is known.
   stops moving the mesh.
 - openfoam_flume.Case for each flume: the cells' count, that none lies in the block, that their
   areas add up to the flume less the block, and that each patch's faces lie on its wall and
-  cover it (left and right walls 0.30 m, the bed the flume less the block's 0.02 m, the block
-  0.10 + 0.02 + 0.10 m, the top the flume's length).
+  cover it (left and right walls 0.30 m, the bed the flume less the block's width, the block
+  its two sides and crest (0.10 + 0.02 + 0.10 m; gentle: 0.05 + 0.1 + 0.05 m), the top the
+  flume's length).
 - openfoam_gauges.py on a synthetic case: alpha sampled along E1-E3 every 0.0025 s for
   eta_E1 = H sech^2(w (t - t0)) + 0.2 H sech^2(w (t - t0 - 1.1)) and
   eta_E3 = 0.95 H sech^2(w (t - t0 - 0.7)). The eta it reads back must be the one written (to
@@ -56,12 +57,14 @@ check(F.paddle_duration() <= F.STATIC_FROM and rest and all(x == stroke for x in
 with tempfile.TemporaryDirectory() as d:
     for name, (xs, factors, _end, _paddle) in F.FLUMES.items():
         for D in (0.01, 0.005):
-            cs = F.Case(os.path.join(d, f"{name}{D}"), D, 0.30, xs, factors)
+            x0, bw, bh = F.geometry(name)["BLOCK"]
+            x1 = x0 + bw
+            cs = F.Case(os.path.join(d, f"{name}{D}"), D, 0.30, xs, factors, (x0, bw, bh))
             cx, cy, cw = cs.cell_centres()
             n = sum(cs.nx[i] * cs.ny[j] for i, j in cs.blocks)
-            inside = int(((cx > 0) & (cx < 0.02) & (cy < 0.10)).sum())
+            inside = int(((cx > x0) & (cx < x1) & (cy < bh)).sum())
             area = float((cw * D).sum())
-            want = (xs[-1] - xs[0]) * 0.30 - 0.02 * 0.10
+            want = (xs[-1] - xs[0]) * 0.30 - bw * bh
             check(len(cx) == n and inside == 0 and abs(area - want) < 1e-9,
                   f"{name} flume, {D} m: {len(cx)} cells ({n} in the blocks), {inside} in the block, "
                   f"area {area:.9f} m^2 (flume less block {want:.9f})")
@@ -70,10 +73,10 @@ with tempfile.TemporaryDirectory() as d:
                      "rightWall": lambda x, y: abs(x - xs[-1]) < 1e-12,
                      "lowerWall": lambda x, y: abs(y) < 1e-12,
                      "atmosphere": lambda x, y: abs(y - 0.30) < 1e-12,
-                     "block": lambda x, y: ((abs(x) < 1e-12 or abs(x - 0.02) < 1e-12) and y <= 0.10 + 1e-12)
-                     or (abs(y - 0.10) < 1e-12 and -1e-12 <= x <= 0.02 + 1e-12)}
-            lengths = {"leftWall": 0.30, "rightWall": 0.30, "lowerWall": xs[-1] - xs[0] - 0.02,
-                       "atmosphere": xs[-1] - xs[0], "block": 0.22}
+                     "block": lambda x, y: ((abs(x - x0) < 1e-12 or abs(x - x1) < 1e-12) and y <= bh + 1e-12)
+                     or (abs(y - bh) < 1e-12 and x0 - 1e-12 <= x <= x1 + 1e-12)}
+            lengths = {"leftWall": 0.30, "rightWall": 0.30, "lowerWall": xs[-1] - xs[0] - bw,
+                       "atmosphere": xs[-1] - xs[0], "block": 2 * bh + bw}
             for pname, (_kind, quads) in cs.patches().items():
                 on = all(lines[pname](*verts[v]) for q in quads for v in q)
                 # each quad spans one edge in the x-y plane (two vertices at z = 0 and two at z = D)
