@@ -124,8 +124,7 @@ long EnclosedVoids::find(MPI_Comm comm, int n, const Real* x, const MirrorPlanes
       const bool small = (double)comp.size() <= small_cells;
       for (int k : comp) small_[k] = small ? 1 : 2;
       if (wall && !small) {  // a large void against a wall: open, as without small_area
-        for (int k : comp) state_[k] = 1, seed(k % nx, k / nx);
-        // seed() marks only cells in state 1; the component's cells are, so it floods them.
+        for (int k : comp) seed(k % nx, k / nx);
         flood();
       }
     }

@@ -37,7 +37,8 @@ namespace cpm {
 class EnclosedVoids {
  public:
   // n: owned particles (positions x); candidate[i] != 0: test particle i; enclosed[i] gets 1
-  // where it borders only enclosed voids. Returns the global number of enclosed-void cells.
+  // where it borders only enclosed voids (2 where they are all small, Options::small_area).
+  // Returns the global number of enclosed-void cells.
   struct Options {
     double cell = 0.5;        // [L0] side of the occupancy grid's cells
     double small_area = 0.0;  // [L0^2] > 0: a void of at most this area is "small" (enclosed = 2),
